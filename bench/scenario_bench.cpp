@@ -1,0 +1,63 @@
+// locosim — whole reference-study runs, with HDF5 output at every step, reporting the
+// real-time factor (simulated seconds per wall second) as the counter `real_time_factor`.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "core/scenario_runner.h"
+#include "io/hdf5_result_writer.h"
+#include "io/memory_results.h"
+#include "io/scenario_loader.h"
+
+namespace {
+
+void runWithHdf5(benchmark::State& state, const char* config) {
+  const locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
+  const std::string output = "/tmp/locosim_bench_" + scenario.name + ".h5";
+  double simulated = 0.0, wall = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    locosim::Hdf5ResultWriter writer(output);
+    const auto summary = locosim::runScenario(scenario, writer);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated += summary.statistics.simulated_time_s;
+  }
+  std::remove(output.c_str());
+  state.counters["real_time_factor"] = simulated / wall;
+  state.counters["steps_per_s"] = benchmark::Counter(simulated / scenario.simulation.step_s, benchmark::Counter::kIsRate);
+}
+
+void BM_Case1ConstantSpeed_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_constant_speed.yaml"); }
+BENCHMARK(BM_Case1ConstantSpeed_Hdf5)->Unit(benchmark::kMillisecond);
+
+void BM_Case2Acceleration_Hdf5(benchmark::State& state) { runWithHdf5(state, "case2_acceleration.yaml"); }
+BENCHMARK(BM_Case2Acceleration_Hdf5)->Unit(benchmark::kMillisecond);
+
+/// The model alone: rows go to a sink that drops them, to separate simulation from I/O.
+class DiscardingSink : public locosim::ResultSink {
+ public:
+  void begin(const locosim::ChannelLayout&) override {}
+  void appendRow(const double* row) override { benchmark::DoNotOptimize(row); }
+  void setAttribute(const std::string&, const std::string&, const std::string&) override {}
+  void setAttribute(const std::string&, const std::string&, const std::vector<double>&, const std::string&) override {}
+  void commit() override {}
+};
+
+void BM_Case2Acceleration_NoOutput(benchmark::State& state) {
+  const locosim::Scenario scenario =
+      locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/case2_acceleration.yaml");
+  double simulated = 0.0, wall = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    DiscardingSink sink;
+    const auto summary = locosim::runScenario(scenario, sink);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated += summary.statistics.simulated_time_s;
+  }
+  state.counters["real_time_factor"] = simulated / wall;
+}
+BENCHMARK(BM_Case2Acceleration_NoOutput)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,36 @@
+# locosim — the library (everything but the command line) and the `locosim` command.
+add_library(locosim_lib STATIC
+  contact/polach.cpp
+  contact/friction_library.cpp
+  contact/friction_schedule.cpp
+  contact/adhesion_limit.cpp
+  control/creep_target.cpp
+  control/pi_slip_controller.cpp
+  core/scenario_runner.cpp
+  io/config_node.cpp
+  io/hdf5_result_writer.cpp
+  io/scenario_loader.cpp
+  model/single_wheelset_model.cpp
+  powertrain/notch_schedule.cpp
+  powertrain/power_plant.cpp
+  powertrain/tractive_effort.cpp
+  vehicle/train_resistance.cpp
+)
+set_target_properties(locosim_lib PROPERTIES OUTPUT_NAME locosim)
+target_include_directories(locosim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(locosim_lib PUBLIC LOCOSIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(locosim_lib PUBLIC
+  SimTKsimbody SimTKmath SimTKcommon
+  urdfdom::urdfdom_model
+  HDF5::HDF5
+  Eigen3::Eigen
+  yaml-cpp
+)
+
+add_executable(locosim
+  cli/main.cpp
+  cli/run_command.cpp
+  cli/curve_command.cpp
+  cli/progress_bar.cpp
+)
+target_link_libraries(locosim PRIVATE locosim_lib CLI11::CLI11)

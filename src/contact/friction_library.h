@@ -1,0 +1,38 @@
+// locosim — named rail friction conditions.
+// Owns: the table of named Polach parameter sets ("dry", "wet" of SPEC Table 6.2 built in,
+// plus any a scenario config defines) and name → index lookup. Models refer to a condition
+// by its index, so the hot loop never compares strings.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "contact/polach.h"
+
+namespace locosim {
+
+struct FrictionCondition {
+  std::string name;
+  PolachFriction parameters;
+};
+
+class FrictionLibrary {
+ public:
+  /// The reference conditions of SPEC Table 6.2: "dry" and "wet".
+  static FrictionLibrary withReferenceConditions();
+
+  /// Adds a condition, or replaces the one of the same name. Returns its index.
+  int define(const std::string& name, const PolachFriction& parameters);
+
+  /// Index of `name`, or -1 if there is none.
+  int find(const std::string& name) const;
+  const FrictionCondition& get(int index) const { return conditions_.at(index); }
+  int size() const { return static_cast<int>(conditions_.size()); }
+  /// "dry, wet, …", for error messages.
+  std::string namesList() const;
+
+ private:
+  std::vector<FrictionCondition> conditions_;
+};
+
+}  // namespace locosim

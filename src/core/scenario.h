@@ -1,0 +1,76 @@
+// locosim — a fully resolved scenario.
+// Owns: the plain data a model needs to run one study, in SI units, already validated
+// (io/scenario_loader.cpp fills it from a YAML file and rejects bad input). No YAML here.
+#pragma once
+
+#include <string>
+
+#include "core/units.h"
+
+#include "contact/friction_library.h"
+#include "contact/friction_schedule.h"
+#include "contact/polach.h"
+#include "control/creep_target.h"
+#include "control/pi_slip_controller.h"
+#include "powertrain/notch_schedule.h"
+#include "powertrain/power_plant.h"
+#include "vehicle/train_resistance.h"
+
+namespace locosim {
+
+struct SimulationSettings {
+  double duration_s = 10.0;
+  double step_s = 1e-3;              ///< fixed integration step [s]
+  int control_every_steps = 1;       ///< control period = control_every_steps·step_s
+  double creep_speed_floor_m_s = 0.5;///< creep = w / max(|V|, floor) [m/s]
+  double max_creep = 2.0;            ///< |creep| above this stops the run (runaway wheel spin) [-]
+  double controlPeriod_s() const { return control_every_steps * step_s; }
+};
+
+enum class MotionMode {
+  ConstantSpeed,  ///< ground speed held (SPEC §7 Case 1)
+  TrainDynamics,  ///< speed from (6.20)/(6.21)
+};
+
+struct WheelsetData {
+  double wheel_radius_m = 0.5335;
+  double pitch_inertia_kg_m2 = 1351.0;  ///< equivalent pitch inertia J (wheelset + motor share) at the axle
+};
+
+struct ControlSettings {
+  bool enabled = true;
+  PiGains gains;
+  CreepTarget creep_target;
+};
+
+struct Scenario {
+  std::string name;              ///< the config file's stem, e.g. "case1_constant_speed"
+  std::string source_file;       ///< path of the config file
+  std::string resolved_config;   ///< the config with every default filled in (YAML text)
+  std::string description;
+
+  std::string model = "single_wheelset";
+  SimulationSettings simulation;
+  MotionMode motion = MotionMode::TrainDynamics;
+  double initial_speed_m_s = 0.0;
+
+  TrainComposition train;
+  ResistanceModel resistance = ResistanceModel::ModifiedDavis;
+  double grade = 0.0;            ///< rise/run, uphill positive [-]
+
+  WheelsetData wheelset;
+  ContactPatch contact;
+  FrictionLibrary friction = FrictionLibrary::withReferenceConditions();
+  FrictionSchedule friction_schedule;
+
+  PowerPlantParameters power_plant;
+  NotchSchedule notch;
+  ControlSettings control;
+
+  /// Static normal load of one wheel of the single-wheelset model [N]: m·g/(2·axles).
+  double staticWheelLoad_N() const {
+    return train.locomotive_mass_kg * kGravity / (2.0 * train.locomotive_axles);
+  }
+};
+
+}  // namespace locosim

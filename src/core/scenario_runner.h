@@ -1,0 +1,29 @@
+// locosim — running one scenario from start to committed results.
+// Owns: choosing the model a scenario names, stamping the run's metadata (resolved config,
+// source file, version) on the results, timing the run, and committing the sink only when
+// the run completed.
+#pragma once
+
+#include <memory>
+
+#include "core/model.h"
+#include "core/scenario.h"
+
+namespace locosim {
+
+struct RunSummary {
+  RunStatistics statistics;
+  double wall_time_s = 0.0;
+  double realTimeFactor() const { return wall_time_s > 0.0 ? statistics.simulated_time_s / wall_time_s : 0.0; }
+};
+
+/// The model named by `scenario.model`.
+std::unique_ptr<Model> makeModel(const Scenario& scenario);
+
+/// Runs `scenario` into `sink` and commits it. Exceptions propagate, sink uncommitted.
+RunSummary runScenario(const Scenario& scenario, ResultSink& sink, const RunMonitor& monitor = {});
+
+/// locosim's version string.
+const char* locosimVersion();
+
+}  // namespace locosim

@@ -1,0 +1,344 @@
+// locosim — strict YAML config access (see config_node.h).
+#include "io/config_node.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace locosim {
+
+struct ConfigNode::Document {
+  std::string file;
+  YAML::Node root;
+  YAML::Node resolved;
+  std::set<std::string> read;  // dotted paths of every key looked up
+};
+
+namespace {
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+std::string joinPath(const std::string& parent, const std::string& key) {
+  if (key.empty()) return parent;
+  if (parent.empty()) return key;
+  return key.front() == '[' ? parent + key : parent + "." + key;
+}
+
+std::string markText(const std::string& file, const YAML::Mark& mark) {
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::string oneLine(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "(empty)";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+}  // namespace
+
+bool NumberRule::accepts(double value) const {
+  if (!std::isfinite(value)) return false;
+  if (min_exclusive ? !(value > min) : !(value >= min)) return false;
+  if (max_exclusive ? !(value < max) : !(value <= max)) return false;
+  return true;
+}
+
+std::string NumberRule::describe() const {
+  std::string text = "a finite number";
+  const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
+  if (has_min && has_max && !min_exclusive && !max_exclusive)
+    text += " in " + formatNumber(min) + " … " + formatNumber(max);
+  else {
+    if (has_min) text += std::string(min_exclusive ? " > " : " ≥ ") + formatNumber(min);
+    if (has_min && has_max) text += " and";
+    if (has_max) text += std::string(max_exclusive ? " < " : " ≤ ") + formatNumber(max);
+  }
+  if (!unit.empty()) text += " [" + unit + "]";
+  return text;
+}
+
+ConfigNode::ConfigNode(std::shared_ptr<Document> document, YAML::Node node, YAML::Node resolved, std::string path)
+    : document_(std::move(document)), node_(node), resolved_(resolved), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::loadText(const std::string& text, const std::string& name) {
+  auto document = std::make_shared<Document>();
+  document->file = name;
+  try {
+    document->root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(markText(name, e.mark) + ": not valid YAML: " + e.msg);
+  }
+  if (!document->root.IsMap())
+    throw ConfigError(name + ": expected a mapping of keys at the top level, found " + oneLine(document->root));
+  document->resolved = YAML::Node(YAML::NodeType::Map);
+  return ConfigNode(document, document->root, document->resolved, "");
+}
+
+ConfigNode ConfigNode::loadFile(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw ConfigError(path + ": no such config file");
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot read the config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return loadText(text.str(), path);
+}
+
+const std::string& ConfigNode::fileName() const { return document_->file; }
+std::string ConfigNode::pathOf(const std::string& key) const { return joinPath(path_, key); }
+
+std::string ConfigNode::where(const std::string& key) const {
+  if (!key.empty() && node_.IsMap()) {
+    for (const auto& entry : node_)
+      if (entry.first.Scalar() == key) return markText(document_->file, entry.second.Mark());
+  }
+  return markText(document_->file, node_.Mark());
+}
+
+void ConfigNode::fail(const std::string& key, const std::string& problem) const {
+  const YAML::Node found = node_.IsMap() ? node_[key] : YAML::Node();
+  std::string message = where(key) + ": " + pathOf(key);
+  if (found.IsDefined()) message += " = " + oneLine(found);
+  throw ConfigError(message + ": " + problem);
+}
+
+YAML::Node ConfigNode::lookup(const std::string& key) const {
+  document_->read.insert(pathOf(key));
+  const YAML::Node& const_node = node_;
+  return const_node[key];
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  const YAML::Node& const_node = node_;
+  return const_node[key].IsDefined() && !const_node[key].IsNull();
+}
+
+namespace {
+/// Levenshtein distance, for "did you mean" hints.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+YAML::Node ConfigNode::value(const std::string& key) const {
+  YAML::Node found = lookup(key);
+  if (!found.IsDefined() || found.IsNull()) {
+    std::string hint;
+    if (node_.IsMap())
+      for (const auto& entry : node_) {
+        const std::string other = entry.first.Scalar();
+        if (other != key && !document_->read.count(pathOf(other)) && editDistance(other, key) <= 4)
+          hint = " (is '" + other + "' a misspelling?)";
+      }
+    throw ConfigError(where() + ": missing required key '" + pathOf(key) + "'" + hint);
+  }
+  return found;
+}
+
+double ConfigNode::number(const std::string& key, const NumberRule& rule) const {
+  const YAML::Node found = value(key);
+  double parsed = 0.0;
+  bool ok = found.IsScalar();
+  if (ok) {
+    try {
+      parsed = found.as<double>();
+    } catch (const YAML::BadConversion&) {
+      ok = false;
+    }
+  }
+  if (!ok) fail(key, "is not a number; expected " + rule.describe());
+  if (!rule.accepts(parsed)) fail(key, "is out of range; expected " + rule.describe());
+  resolved_[key] = parsed;
+  return parsed;
+}
+
+double ConfigNode::number(const std::string& key, double fallback, const NumberRule& rule) const {
+  if (has(key)) return number(key, rule);
+  lookup(key);
+  resolved_[key] = fallback;
+  return fallback;
+}
+
+std::optional<double> ConfigNode::optionalNumber(const std::string& key, const NumberRule& rule) const {
+  if (has(key)) return number(key, rule);
+  lookup(key);
+  return std::nullopt;
+}
+
+long long ConfigNode::integer(const std::string& key, long long min, long long max) const {
+  const YAML::Node found = value(key);
+  long long parsed = 0;
+  bool ok = found.IsScalar();
+  if (ok) {
+    try {
+      parsed = found.as<long long>();
+    } catch (const YAML::BadConversion&) {
+      ok = false;
+    }
+  }
+  const std::string expected = "expected an integer in " + std::to_string(min) + " … " + std::to_string(max);
+  if (!ok) fail(key, "is not an integer; " + expected);
+  if (parsed < min || parsed > max) fail(key, "is out of range; " + expected);
+  resolved_[key] = parsed;
+  return parsed;
+}
+
+long long ConfigNode::integer(const std::string& key, long long fallback, long long min, long long max) const {
+  if (has(key)) return integer(key, min, max);
+  lookup(key);
+  resolved_[key] = fallback;
+  return fallback;
+}
+
+bool ConfigNode::boolean(const std::string& key) const {
+  const YAML::Node found = value(key);
+  bool parsed = false;
+  bool ok = found.IsScalar();
+  if (ok) {
+    try {
+      parsed = found.as<bool>();
+    } catch (const YAML::BadConversion&) {
+      ok = false;
+    }
+  }
+  if (!ok) fail(key, "is not a boolean; expected true or false");
+  resolved_[key] = parsed;
+  return parsed;
+}
+
+bool ConfigNode::boolean(const std::string& key, bool fallback) const {
+  if (has(key)) return boolean(key);
+  lookup(key);
+  resolved_[key] = fallback;
+  return fallback;
+}
+
+std::string ConfigNode::text(const std::string& key) const {
+  const YAML::Node found = value(key);
+  if (!found.IsScalar()) fail(key, "is not a text value; expected a string");
+  resolved_[key] = found.Scalar();
+  return found.Scalar();
+}
+
+std::string ConfigNode::text(const std::string& key, const std::string& fallback) const {
+  if (has(key)) return text(key);
+  lookup(key);
+  resolved_[key] = fallback;
+  return fallback;
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::vector<std::string>& choices) const {
+  const YAML::Node found = value(key);
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  if (!found.IsScalar()) fail(key, "is not one of the valid choices: " + list);
+  for (const auto& c : choices)
+    if (found.Scalar() == c) {
+      resolved_[key] = c;
+      return c;
+    }
+  fail(key, "is not one of the valid choices: " + list);
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& choices) const {
+  if (has(key)) return choice(key, choices);
+  lookup(key);
+  resolved_[key] = fallback;
+  return fallback;
+}
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  const YAML::Node found = value(key);
+  if (!found.IsMap()) fail(key, "is not a mapping; expected a section of 'key: value' lines");
+  YAML::Node resolved_child = resolved_[key];
+  resolved_child = YAML::Node(YAML::NodeType::Map);
+  return ConfigNode(document_, found, resolved_[key], pathOf(key));
+}
+
+std::vector<ConfigNode> ConfigNode::list(const std::string& key) const {
+  const YAML::Node found = value(key);
+  if (!found.IsSequence() || found.size() == 0) fail(key, "is not a non-empty list; expected '- {…}' entries");
+  YAML::Node resolved_list(YAML::NodeType::Sequence);
+  std::vector<ConfigNode> items;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const std::string item_path = pathOf(key) + "[" + std::to_string(i) + "]";
+    document_->read.insert(item_path);
+    if (!found[i].IsMap())
+      throw ConfigError(markText(document_->file, found[i].Mark()) + ": " + item_path + " = " + oneLine(found[i]) +
+                        ": expected a mapping of keys");
+    YAML::Node resolved_item(YAML::NodeType::Map);
+    resolved_list.push_back(resolved_item);
+    items.push_back(ConfigNode(document_, found[i], resolved_list[i], item_path));
+  }
+  resolved_[key] = resolved_list;
+  return items;
+}
+
+std::vector<std::string> ConfigNode::names() const {
+  std::vector<std::string> keys;
+  for (const auto& entry : node_) keys.push_back(entry.first.Scalar());
+  return keys;
+}
+
+void ConfigNode::rejectUnknownKeys() const {
+  const auto& read = document_->read;
+  // Walks the original document; a key nobody looked up is unknown.
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& node, const std::string& path) {
+    if (node.IsMap()) {
+      for (const auto& entry : node) {
+        const std::string key = entry.first.Scalar();
+        const std::string key_path = joinPath(path, key);
+        if (!read.count(key_path)) {
+          std::string valid;
+          for (const auto& r : read) {
+            const std::string prefix = path.empty() ? "" : path + ".";
+            if (r.compare(0, prefix.size(), prefix) != 0) continue;
+            const std::string rest = r.substr(prefix.size());
+            if (!rest.empty() && rest.find('.') == std::string::npos && rest.find('[') == std::string::npos)
+              valid += (valid.empty() ? "" : ", ") + rest;
+          }
+          throw ConfigError(markText(document_->file, entry.first.Mark()) + ": unknown key '" + key_path +
+                            "'; valid keys " + (path.empty() ? "at the top level" : "in '" + path + "'") +
+                            " are: " + valid);
+        }
+        walk(entry.second, key_path);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) walk(node[i], path + "[" + std::to_string(i) + "]");
+    }
+  };
+  walk(document_->root, "");
+}
+
+std::string ConfigNode::resolvedText() const {
+  YAML::Emitter out;
+  out << document_->resolved;
+  return out.c_str();
+}
+
+}  // namespace locosim

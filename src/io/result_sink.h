@@ -1,0 +1,29 @@
+// locosim — where a run's rows go.
+// Owns: the interface between a model's run loop and its storage (HDF5 file, memory for
+// tests). Sequence: begin(layout) → appendRow() per recorded step → attributes at any time
+// → commit(). A sink destroyed without commit() must leave nothing that looks complete.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/channel_layout.h"
+
+namespace locosim {
+
+class ResultSink {
+ public:
+  virtual ~ResultSink() = default;
+  virtual void begin(const ChannelLayout& layout) = 0;
+  /// `row` holds layout.rowSize() values; flags and indices are stored as doubles here and
+  /// converted to the channel's type by the sink.
+  virtual void appendRow(const double* row) = 0;
+  /// String attribute on a group ("/" is the root); the group is created if needed.
+  virtual void setAttribute(const std::string& group, const std::string& name, const std::string& value) = 0;
+  /// Numeric attribute (a scalar is a one-element vector), with its unit.
+  virtual void setAttribute(const std::string& group, const std::string& name,
+                            const std::vector<double>& value, const std::string& unit) = 0;
+  virtual void commit() = 0;
+};
+
+}  // namespace locosim

@@ -1,0 +1,193 @@
+// locosim — scenario config loader (see scenario_loader.h and docs/config.md).
+#include "io/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/errors.h"
+#include "core/units.h"
+#include "io/config_node.h"
+
+namespace locosim {
+namespace {
+
+const std::vector<std::string> kModels = {"single_wheelset"};
+
+void readSimulation(const ConfigNode& node, Scenario& sc) {
+  SimulationSettings& sim = sc.simulation;
+  sim.duration_s = node.number("duration_s", NumberRule::above(0.0, 1e6, "s"));
+  sim.step_s = node.number("step_s", NumberRule::above(0.0, 0.1, "s"));
+  const double control_period = node.number("control_period_s", sim.step_s, NumberRule::above(0.0, 1.0, "s"));
+  const double ratio = control_period / sim.step_s;
+  if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6)
+    node.fail("control_period_s", "must be a whole multiple of simulation.step_s = " + std::to_string(sim.step_s) + " s");
+  sim.control_every_steps = static_cast<int>(std::lround(ratio));
+  sim.creep_speed_floor_m_s = node.number("creep_speed_floor_m_s", 0.5, NumberRule::above(0.0, 10.0, "m/s"));
+  sim.max_creep = node.number("max_creep", 2.0, NumberRule::above(0.0, 1e3, "1"));
+}
+
+void readMotion(const ConfigNode& node, Scenario& sc) {
+  const std::string type = node.choice("type", {"constant_speed", "train_dynamics"});
+  sc.motion = type == "constant_speed" ? MotionMode::ConstantSpeed : MotionMode::TrainDynamics;
+  sc.initial_speed_m_s = kmhToMps(node.number("initial_speed_kmh", NumberRule::between(0.0, 400.0, "km/h")));
+  if (sc.motion == MotionMode::ConstantSpeed && !(sc.initial_speed_m_s > 0.0))
+    node.fail("initial_speed_kmh", "must be > 0 for motion.type constant_speed (the speed that is held)");
+}
+
+void readLocomotive(const ConfigNode& node, Scenario& sc) {
+  sc.train.locomotive_mass_kg = node.number("mass_kg", NumberRule::above(0.0, 1e6, "kg"));
+  sc.train.locomotive_axles = static_cast<int>(node.integer("axles", 1, 12));
+  sc.wheelset.wheel_radius_m = node.number("wheel_diameter_m", NumberRule::between(0.3, 2.0, "m")) / 2.0;
+  sc.wheelset.pitch_inertia_kg_m2 = node.number("wheelset_pitch_inertia_kg_m2", NumberRule::above(0.0, 1e5, "kg*m^2"));
+  sc.train.frontal_area_m2 = node.number("frontal_area_m2", NumberRule::above(0.0, 50.0, "m^2"));
+}
+
+void readTrain(const ConfigNode& node, Scenario& sc) {
+  sc.train.wagons = static_cast<int>(node.integer("wagons", 0, 500));
+  sc.train.wagon_mass_kg = node.number("wagon_mass_kg", NumberRule::above(0.0, 1e6, "kg"));
+  sc.train.wagon_axles = static_cast<int>(node.integer("wagon_axles", 1, 12));
+  const std::string resistance = node.choice("resistance", {"modified_davis", "none"});
+  sc.resistance = resistance == "none" ? ResistanceModel::None : ResistanceModel::ModifiedDavis;
+  sc.grade = node.number("grade_permille", NumberRule::between(-100.0, 100.0, "per mille, uphill positive")) / 1000.0;
+}
+
+void readPowerPlant(const ConfigNode& node, Scenario& sc) {
+  PowerPlantParameters& pp = sc.power_plant;
+  pp.curve.max_tractive_effort_N = node.number("max_tractive_effort_N", NumberRule::above(0.0, 1e7, "N"));
+  pp.curve.max_power_W = node.number("max_power_W", NumberRule::above(0.0, 1e8, "W"));
+  pp.curve.speed_slope_N_per_m_s = node.number("effort_speed_slope_N_per_m_s", NumberRule::between(0.0, 1e7, "N/(m/s)"));
+  pp.alternator_lag_s = node.number("alternator_lag_s", NumberRule::between(0.0, 100.0, "s"));
+  pp.motor_lag_s = node.number("motor_lag_s", NumberRule::between(0.0, 10.0, "s"));
+  pp.motor_torque_limit_Nm = node.number("motor_torque_limit_Nm", NumberRule::above(0.0, 1e7, "N*m at the axle"));
+  if (const auto limit = node.optionalNumber("speed_limit_kmh", NumberRule::above(0.0, 400.0, "km/h")))
+    pp.speed_limit_m_s = kmhToMps(*limit);
+  pp.speed_limit_band_m_s = kmhToMps(node.number("speed_limit_band_kmh", 1.0, NumberRule::above(0.0, 50.0, "km/h")));
+
+  std::vector<NotchSchedule::Point> points;
+  for (const ConfigNode& item : node.list("notch_schedule")) {
+    NotchSchedule::Point p;
+    p.time_s = item.number("time_s", NumberRule::nonNegative("s"));
+    p.notch = item.number("notch", NumberRule::between(0.0, NotchSchedule::kMaxNotch, "notch"));
+    if (!points.empty() && !(p.time_s > points.back().time_s))
+      item.fail("time_s", "must be later than the previous point's time_s = " + std::to_string(points.back().time_s) + " s");
+    points.push_back(p);
+  }
+  sc.notch = NotchSchedule(points);
+}
+
+void readContact(const ConfigNode& node, Scenario& sc) {
+  sc.contact.semi_axis_a_m = node.number("semi_axis_a_m", NumberRule::above(0.0, 0.1, "m"));
+  sc.contact.semi_axis_b_m = node.number("semi_axis_b_m", NumberRule::above(0.0, 0.1, "m"));
+  sc.contact.shear_modulus_Pa = node.number("shear_modulus_Pa", NumberRule::above(0.0, 1e12, "Pa"));
+  sc.contact.kalker_c11 = node.number("kalker_c11", NumberRule::above(0.0, 20.0, "1"));
+}
+
+PolachFriction readFrictionCondition(const ConfigNode& node) {
+  PolachFriction f;
+  f.mu_static = node.number("mu_s", NumberRule::above(0.0, 2.0, "1"));
+  f.ratio_A = node.number("A", NumberRule::between(0.0, 1.0, "1"));
+  f.decay_B_s_per_m = node.number("B_s_per_m", NumberRule::between(0.0, 100.0, "s/m"));
+  f.reduction_kA = node.number("kA", NumberRule::above(0.0, 1.0, "1"));
+  f.reduction_kS = node.number("kS", NumberRule::above(0.0, 1.0, "1"));
+  return f;
+}
+
+void readFriction(const ConfigNode& node, Scenario& sc) {
+  if (node.has("conditions")) {
+    const ConfigNode conditions = node.child("conditions");
+    for (const std::string& name : conditions.names())
+      sc.friction.define(name, readFrictionCondition(conditions.child(name)));
+  }
+  std::vector<FrictionSchedule::Segment> segments;
+  std::string axis_key;
+  for (const ConfigNode& item : node.list("schedule")) {
+    const bool by_time = item.has("from_s"), by_position = item.has("from_m");
+    if (by_time == by_position)
+      throw ConfigError(item.where() + ": " + item.pathOf("") + ": each schedule entry needs exactly one of from_s (time) or from_m (position)");
+    const std::string key = by_time ? "from_s" : "from_m";
+    if (axis_key.empty()) axis_key = key;
+    if (key != axis_key) item.fail(key, "mixes time and position; every entry of friction.schedule must use " + axis_key);
+    FrictionSchedule::Segment segment;
+    segment.from = item.number(key, NumberRule::nonNegative(by_time ? "s" : "m"));
+    if (!segments.empty() && !(segment.from > segments.back().from))
+      item.fail(key, "must be greater than the previous entry's " + key);
+    const std::string condition = item.text("condition");
+    segment.condition = sc.friction.find(condition);
+    if (segment.condition < 0)
+      item.fail("condition", "is not a defined friction condition; defined are: " + sc.friction.namesList());
+    segments.push_back(segment);
+  }
+  sc.friction_schedule = FrictionSchedule(axis_key == "from_s" ? FrictionSchedule::Axis::Time : FrictionSchedule::Axis::Position,
+                                          segments);
+}
+
+void readControl(const ConfigNode& node, Scenario& sc) {
+  ControlSettings& c = sc.control;
+  c.enabled = node.boolean("enabled");
+  c.gains.kp_Nm = node.number("kp_Nm", NumberRule::between(0.0, 1e10, "N*m per unit creep"));
+  c.gains.ki_Nm_per_s = node.number("ki_Nm_per_s", NumberRule::between(0.0, 1e11, "N*m per unit creep per s"));
+  const ConfigNode target = node.child("creep_target");
+  const std::string type = target.choice("type", {"constant", "per_condition", "speed_dependent_optimum"});
+  const NumberRule creep_rule = NumberRule::above(0.0, 1.0, "1");
+  if (type == "constant") {
+    c.creep_target = CreepTarget::constant(target.number("value", creep_rule));
+  } else if (type == "per_condition") {
+    const ConfigNode values = target.child("values");
+    std::vector<double> per_condition(sc.friction.size(), std::nan(""));
+    for (const std::string& name : values.names()) {
+      const int index = sc.friction.find(name);
+      if (index < 0) values.fail(name, "is not a defined friction condition; defined are: " + sc.friction.namesList());
+      per_condition[index] = values.number(name, creep_rule);
+    }
+    for (const auto& segment : sc.friction_schedule.segments())
+      if (std::isnan(per_condition[segment.condition]))
+        throw ConfigError(values.where() + ": " + values.pathOf("") + " has no target for condition '" +
+                          sc.friction.get(segment.condition).name + "', which friction.schedule uses");
+    for (double& v : per_condition)
+      if (std::isnan(v)) v = 0.0;  // conditions never scheduled
+    c.creep_target = CreepTarget::perCondition(per_condition);
+  } else {
+    const double low_value = target.number("low_speed_value", creep_rule);
+    const double limit = kmhToMps(target.number("low_speed_limit_kmh", NumberRule::nonNegative("km/h")));
+    const std::string condition = target.text("condition");
+    const int index = sc.friction.find(condition);
+    if (index < 0) target.fail("condition", "is not a defined friction condition; defined are: " + sc.friction.namesList());
+    const double step = target.number("grid_step", NumberRule::above(0.0, 0.5, "1"));
+    const double max = target.number("grid_max", NumberRule::above(0.0, 10.0, "1"));
+    if (!(max >= step)) target.fail("grid_max", "must be at least grid_step");
+    c.creep_target = CreepTarget::speedDependentOptimum(low_value, limit, step, max, sc.staticWheelLoad_N(), sc.contact,
+                                                        sc.friction.get(index).parameters);
+  }
+}
+
+Scenario loadFrom(const ConfigNode& root, const std::string& name) {
+  Scenario sc;
+  sc.source_file = root.fileName();
+  sc.name = name;
+  sc.description = root.text("description", "");
+  sc.model = root.choice("model", kModels);
+  readSimulation(root.child("simulation"), sc);
+  readMotion(root.child("motion"), sc);
+  readLocomotive(root.child("locomotive"), sc);
+  readTrain(root.child("train"), sc);
+  readPowerPlant(root.child("power_plant"), sc);
+  readContact(root.child("contact"), sc);
+  readFriction(root.child("friction"), sc);
+  readControl(root.child("control"), sc);
+  root.rejectUnknownKeys();
+  sc.resolved_config = root.resolvedText();
+  return sc;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  return loadFrom(ConfigNode::loadFile(path), std::filesystem::path(path).stem().string());
+}
+
+Scenario loadScenarioText(const std::string& text, const std::string& name) {
+  return loadFrom(ConfigNode::loadText(text, name), std::filesystem::path(name).stem().string());
+}
+
+}  // namespace locosim

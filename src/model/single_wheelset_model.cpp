@@ -1,0 +1,204 @@
+// locosim — single-wheelset reference model (see single_wheelset_model.h).
+#include "model/single_wheelset_model.h"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "contact/adhesion_limit.h"
+#include "control/slip_estimator.h"
+#include "core/errors.h"
+#include "core/heun.h"
+
+namespace locosim {
+namespace {
+
+enum StateIndex { kOmega = 0, kSpeed = 1, kPosition = 2 };
+using State = std::array<double, 3>;
+
+/// Offsets of every recorded signal in one output row.
+struct Channels {
+  int time, speed, position, resistance, tractive_effort, notch, effort_demand, power_limited, condition;
+  int omega, wheel_speed, creep, slip_velocity, creep_target, torque_ref, torque_command, torque;
+  int creep_force, normal_load, mu_est, mu_max, active, torque_reduction;
+
+  explicit Channels(ChannelLayout& l) {
+    time = l.add({"/time", 1, "s", "simulated time"});
+    speed = l.add({"/vehicle/speed", 1, "m/s", "ground speed of the locomotive (and train)"});
+    position = l.add({"/vehicle/position", 1, "m", "distance travelled along the track"});
+    resistance = l.add({"/vehicle/resistance", 1, "N",
+                        "whole-train resistance: modified-Davis propulsion resistance plus grade force"});
+    tractive_effort = l.add({"/vehicle/tractive_effort", 1, "N", "sum of all axles' creep forces at the rail"});
+    notch = l.add({"/power_plant/notch", 1, "1", "driver's notch 0…8"});
+    effort_demand = l.add({"/power_plant/effort_demand", 1, "N",
+                           "tractive effort demanded by the notch characteristic (6.4)/(6.5) and speed governor"});
+    power_limited = l.add({"/power_plant/power_limited", 1, "1",
+                           "1 where the power hyperbola (6.5), not the notch line, bounds the effort",
+                           ChannelType::UInt8});
+    condition = l.add({"/friction/condition", 1, "1",
+                       "index of the friction condition in force (names in /friction@condition_names)",
+                       ChannelType::Int32});
+    omega = l.add({"/axles/omega", 1, "rad/s", "wheelset angular speed"});
+    wheel_speed = l.add({"/axles/wheel_speed", 1, "m/s", "wheel circumferential speed ω·r"});
+    creep = l.add({"/axles/creep", 1, "1", "creep (ω·r − V)/max(V, floor) (6.13)"});
+    slip_velocity = l.add({"/axles/slip_velocity", 1, "m/s", "slip velocity ω·r − V (6.15)"});
+    creep_target = l.add({"/axles/creep_target", 1, "1", "slip controller's creep target s_opt"});
+    torque_ref = l.add({"/axles/torque_ref", 1, "N*m",
+                        "reference torque at the axle after the diesel-alternator lag, before control (6.6)"});
+    torque_command = l.add({"/axles/torque_command", 1, "N*m",
+                            "torque command after slip control and torque limiter, input of the motor lag"});
+    torque = l.add({"/axles/torque", 1, "N*m", "realised motor torque at the axle (6.7)"});
+    creep_force = l.add({"/axles/creep_force", 1, "N", "longitudinal creep force of the axle, both wheels (6.19)"});
+    normal_load = l.add({"/axles/normal_load", 1, "N", "axle normal load, both wheels (6.18)"});
+    mu_est = l.add({"/axles/mu_est", 1, "1", "traction coefficient creep_force/normal_load (6.26)"});
+    mu_max = l.add({"/axles/mu_max", 1, "1",
+                    "maximum traction coefficient possible at this load, speed and friction condition"});
+    active = l.add({"/control/active", 1, "1", "1 while the slip controller reduces torque", ChannelType::UInt8});
+    torque_reduction = l.add({"/control/torque_reduction", 1, "N*m", "controller output ΔT ≤ 0 (6.25)"});
+  }
+};
+
+std::string formatTime(double t) {
+  std::ostringstream out;
+  out.precision(6);
+  out << t;
+  return out.str();
+}
+
+}  // namespace
+
+RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monitor) {
+  const Scenario& sc = scenario_;
+  const SimulationSettings& sim = sc.simulation;
+  const double h = sim.step_s;
+  const long long steps = std::llround(sc.simulation.duration_s / h);
+  const int axles = sc.train.locomotive_axles;
+  const double r = sc.wheelset.wheel_radius_m;
+  const double J = sc.wheelset.pitch_inertia_kg_m2;
+  const double wheel_load = sc.staticWheelLoad_N();
+  const double train_mass = sc.train.totalMass_kg();
+  const bool constant_speed = sc.motion == MotionMode::ConstantSpeed;
+  const TrainResistance resistance(sc.train, sc.resistance, sc.grade);
+
+  std::vector<PolachFriction> friction(sc.friction.size());
+  for (int i = 0; i < sc.friction.size(); ++i) friction[i] = sc.friction.get(i).parameters;
+
+  ChannelLayout layout;
+  const Channels ch(layout);
+  sink.begin(layout);
+  std::string names;
+  for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;
+  sink.setAttribute("/friction", "condition_names", names);
+  std::vector<double> row(layout.rowSize(), 0.0);
+
+  PowerPlant plant(sc.power_plant, axles, /*drives=*/1, r, h);
+  PiSlipController controller(sc.control.gains, sim.controlPeriod_s());
+  CreepTarget target = sc.control.creep_target;
+  AdhesionOptimumCache optimum;
+
+  State x{sc.initial_speed_m_s / r, sc.initial_speed_m_s, 0.0};  // pure rolling at start
+
+  // Signals sampled at the last control instant and held (zero-order hold).
+  double notch = 0.0, effort_demand = 0.0, creep_target = 0.0, torque_command = 0.0, reduction = 0.0;
+  bool power_limited = false;
+  // Contact quantities of Heun's first stage, i.e. at the start of the step.
+  struct ContactSample { double creep, slip_velocity, force, resistance; int condition; } sample{};
+  double torque_start = 0.0, torque_end = 0.0;
+
+  auto derivative = [&](int stage, double t, const State& s, State& dsdt) {
+    const double V = constant_speed ? sc.initial_speed_m_s : s[kSpeed];
+    const double wheel_speed = s[kOmega] * r;
+    const double slip_velocity = wheel_speed - V;
+    const double creep = estimateCreep(wheel_speed, V, sim.creep_speed_floor_m_s);
+    const int condition = sc.friction_schedule.conditionAt(t, s[kPosition]);
+    const double force = 2.0 * polachCreepForce(wheel_load, creep, slip_velocity, sc.contact, friction[condition]);
+    const double opposing = resistance.total(V);
+    dsdt[kOmega] = ((stage == 0 ? torque_start : torque_end) - force * r) / J;
+    dsdt[kSpeed] = constant_speed ? 0.0 : (axles * force - opposing) / train_mass;
+    dsdt[kPosition] = V;
+    if (stage == 0) sample = ContactSample{creep, slip_velocity, force, opposing, condition};
+  };
+
+  auto record = [&](double t, const State& s) {
+    const double V = constant_speed ? sc.initial_speed_m_s : s[kSpeed];
+    row[ch.time] = t;
+    row[ch.speed] = V;
+    row[ch.position] = s[kPosition];
+    row[ch.resistance] = sample.resistance;
+    row[ch.tractive_effort] = axles * sample.force;
+    row[ch.notch] = notch;
+    row[ch.effort_demand] = effort_demand;
+    row[ch.power_limited] = power_limited ? 1.0 : 0.0;
+    row[ch.condition] = sample.condition;
+    row[ch.omega] = s[kOmega];
+    row[ch.wheel_speed] = s[kOmega] * r;
+    row[ch.creep] = sample.creep;
+    row[ch.slip_velocity] = sample.slip_velocity;
+    row[ch.creep_target] = creep_target;
+    row[ch.torque_ref] = plant.referenceTorque();
+    row[ch.torque_command] = torque_command;
+    row[ch.torque] = torque_start;
+    row[ch.creep_force] = sample.force;
+    row[ch.normal_load] = 2.0 * wheel_load;
+    row[ch.mu_est] = sample.force / (2.0 * wheel_load);
+    row[ch.mu_max] = optimum.get(wheel_load, V, sample.condition, sc.contact, friction[sample.condition]).coefficient;
+    row[ch.active] = controller.active() ? 1.0 : 0.0;
+    row[ch.torque_reduction] = reduction;
+    sink.appendRow(row.data());
+  };
+
+  // Checks the state at the start of a step and the creep Heun's first stage found there, so
+  // a blow-up is reported at the first recorded time it shows, at no extra evaluation.
+  auto checkHealth = [&](double t, const State& s) {
+    const char* bad = !std::isfinite(s[kOmega]) ? "axle 1 omega"
+                      : !std::isfinite(s[kSpeed]) ? "vehicle speed"
+                      : !std::isfinite(s[kPosition]) ? "vehicle position"
+                      : !std::isfinite(sample.force) ? "axle 1 creep_force" : nullptr;
+    if (bad) throw SimulationError("numerical blow-up at t = " + formatTime(t) + " s: " + bad + " is not finite");
+    if (std::fabs(sample.creep) > sim.max_creep)
+      throw SimulationError("runaway wheel spin at t = " + formatTime(t) + " s: axle 1 creep = " +
+                            formatTime(sample.creep) + " exceeds simulation.max_creep = " + formatTime(sim.max_creep));
+  };
+
+  const long long progress_every = std::max<long long>(1, steps / 200);
+  std::array<double, 1> commands{0.0};
+  for (long long n = 0; n < steps; ++n) {
+    const double t = n * h;
+    if (n % sim.control_every_steps == 0) {
+      const double V = constant_speed ? sc.initial_speed_m_s : x[kSpeed];
+      const int condition = sc.friction_schedule.conditionAt(t, x[kPosition]);
+      notch = sc.notch.notchAt(t);
+      effort_demand = plant.demandedEffort(notch, V);
+      power_limited = sc.power_plant.curve.powerLimited(notch, V);
+      creep_target = target.at(V, condition);
+      const double creep_estimate = estimateCreep(x[kOmega] * r, V, sim.creep_speed_floor_m_s);
+      reduction = sc.control.enabled ? controller.update(creep_target, creep_estimate, plant.referenceTorque()) : 0.0;
+      torque_command = plant.limitTorque(plant.referenceTorque() + reduction);
+      commands[0] = torque_command;
+    }
+    torque_start = plant.wheelTorque(0);
+    const State x_start = x;
+    plant.advance(effort_demand, commands.data());
+    torque_end = plant.wheelTorque(0);
+    heunStep(x, t, h, derivative);
+    checkHealth(t, x_start);
+    record(t, x_start);
+    if (n % progress_every == 0) {
+      if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))
+        throw RunCancelled("run cancelled at t = " + formatTime(t) + " s");
+      if (monitor.progress) monitor.progress(static_cast<double>(n) / steps);
+    }
+  }
+  // Final row: the contact at the end state.
+  const double t_end = steps * h;
+  torque_start = plant.wheelTorque(0);
+  State unused{};
+  derivative(0, t_end, x, unused);
+  checkHealth(t_end, x);
+  record(t_end, x);
+  if (monitor.progress) monitor.progress(1.0);
+  return RunStatistics{t_end, steps};
+}
+
+}  // namespace locosim

@@ -1,0 +1,28 @@
+# locosim — tests. `ctest` runs the unit tests (GoogleTest), the reference-study
+# acceptance tests, the command-line tests and the plot-script test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(locosim_tests
+  contact/polach_test.cpp
+  contact/friction_test.cpp
+  contact/adhesion_limit_test.cpp
+  control/pi_slip_controller_test.cpp
+  control/creep_target_test.cpp
+  core/heun_test.cpp
+  core/simbody_ndebug_test.cpp
+  io/config_loader_test.cpp
+  io/hdf5_result_writer_test.cpp
+  model/single_wheelset_test.cpp
+  model/reference_studies_test.cpp
+  powertrain/power_plant_test.cpp
+  vehicle/train_resistance_test.cpp
+)
+target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(locosim_tests PRIVATE LOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(locosim_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli.locosim_command
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts.plot_results
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_results_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Tests of the `locosim` command as a user meets it: help, a run, bad input (exit code,
+# message naming file/key/value, no result file left), a runaway run, and `curve`.
+# Usage: cli_test.sh PATH/TO/locosim SOURCE_DIR
+set -u
+locosim=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect_code() { # expected actual what
+  [ "$1" = "$2" ] || fail "$3: exit code $2, expected $1"
+}
+expect_in() { # needle file what
+  grep -qF -- "$1" "$2" || { fail "$3: output lacks '$1'"; sed 's/^/    | /' "$2"; }
+}
+
+# Help for the command and every subcommand.
+"$locosim" --help >"$work/out" 2>&1; expect_code 0 $? "--help"
+expect_in "run" "$work/out" "--help"; expect_in "curve" "$work/out" "--help"
+for sub in run curve; do
+  "$locosim" $sub --help >"$work/out" 2>&1; expect_code 0 $? "$sub --help"
+done
+expect_in "CONFIG" "$work/out" "curve --help"
+"$locosim" >"$work/out" 2>&1; expect_code 2 $? "no subcommand"
+"$locosim" run --bogus x >"$work/out" 2>&1; expect_code 2 $? "unknown option"
+
+# A short valid run writes the file and prints the summary; not a terminal: no progress bar.
+sed 's/duration_s: 10.0 /duration_s: 1.0 /' "$source_dir/configs/case1_constant_speed.yaml" >"$work/short.yaml"
+"$locosim" run "$work/short.yaml" -o "$work/short.h5" >"$work/out" 2>"$work/err"; expect_code 0 $? "valid run"
+[ -s "$work/short.h5" ] || fail "valid run: no result file"
+[ -e "$work/short.h5.partial" ] && fail "valid run: temporary file left behind"
+expect_in "simulated 1.000 s (1000 steps)" "$work/out" "valid run summary"
+expect_in "real-time factor" "$work/out" "valid run summary"
+[ -s "$work/err" ] && fail "valid run: unexpected stderr (progress bar when not a terminal?)"
+# Default output name: results/<config stem>.h5 relative to the working directory.
+(cd "$work" && "$locosim" run short.yaml --quiet >/dev/null 2>&1); expect_code 0 $? "default output"
+[ -s "$work/results/short.h5" ] || fail "default output: results/short.h5 missing"
+
+# Bad key, bad value, missing file: exit 2, message names file, key, value; no file written.
+sed 's/kp_Nm: 3.0e6/kp_Nm: fast/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/bad_value.yaml"
+"$locosim" run "$work/bad_value.yaml" -o "$work/bad.h5" >"$work/out" 2>&1; expect_code 2 $? "bad value"
+expect_in "bad_value.yaml:" "$work/out" "bad value"
+expect_in "control.kp_Nm = 'fast': is not a number" "$work/out" "bad value"
+sed 's/^model: single_wheelset/model: single_wheelset\nwheels: 12/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/bad_key.yaml"
+"$locosim" run "$work/bad_key.yaml" -o "$work/bad.h5" >"$work/out" 2>&1; expect_code 2 $? "bad key"
+expect_in "unknown key 'wheels'" "$work/out" "bad key"
+"$locosim" run "$work/missing.yaml" -o "$work/bad.h5" >"$work/out" 2>&1; expect_code 2 $? "missing file"
+expect_in "missing.yaml: no such config file" "$work/out" "missing file"
+[ -e "$work/bad.h5" ] || [ -e "$work/bad.h5.partial" ] && fail "bad input: a result file was written"
+
+# Runaway wheel spin: exit 1, time and signal named, no result file (not even the temporary).
+sed 's/enabled: true/enabled: false/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/runaway.yaml"
+"$locosim" run "$work/runaway.yaml" -o "$work/runaway.h5" >"$work/out" 2>&1; expect_code 1 $? "runaway"
+expect_in "runaway wheel spin at t = " "$work/out" "runaway"
+expect_in "axle 1 creep" "$work/out" "runaway"
+[ -e "$work/runaway.h5" ] || [ -e "$work/runaway.h5.partial" ] && fail "runaway: a result file was left"
+
+# curve: CSV header, the requested points, zero force at zero creep, overrides, errors.
+"$locosim" curve --creep-max 0.1 --creep-step 0.01 >"$work/curve.csv" 2>&1; expect_code 0 $? "curve"
+[ "$(head -1 "$work/curve.csv")" = "creep,force_N,mu" ] || fail "curve: header"
+[ "$(wc -l <"$work/curve.csv")" = 12 ] || fail "curve: expected 11 points, got $(($(wc -l <"$work/curve.csv") - 1))"
+[ "$(sed -n 2p "$work/curve.csv")" = "0,0,0" ] || fail "curve: zero creep must give zero force"
+"$locosim" curve "$source_dir/configs/case1_constant_speed.yaml" --condition wet --creep-min 0.15 --creep-max 0.15 \
+  --creep-step 0.01 >"$work/wet.csv" 2>&1; expect_code 0 $? "curve from config"
+mu_wet=$(sed -n 2p "$work/wet.csv" | cut -d, -f3)
+awk -v m="$mu_wet" 'BEGIN { exit !(m > 0.26 && m < 0.28) }' || fail "curve: wet mu at 0.15 is $mu_wet, expected ≈ 0.27"
+"$locosim" curve --Q -5 >"$work/out" 2>&1; expect_code 2 $? "curve bad --Q"
+expect_in "--Q = -5" "$work/out" "curve bad --Q"
+"$locosim" curve --condition ice >"$work/out" 2>&1; expect_code 2 $? "curve bad --condition"
+expect_in "built in are: dry, wet" "$work/out" "curve bad --condition"
+
+[ $failures -eq 0 ] && echo "cli tests passed"
+exit $failures
