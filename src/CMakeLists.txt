@@ -25,6 +25,7 @@ target_link_libraries(locosim_lib PUBLIC
   HDF5::HDF5
   Eigen3::Eigen
   yaml-cpp
+  Threads::Threads
 )
 
 add_executable(locosim

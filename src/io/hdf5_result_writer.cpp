@@ -1,46 +1,25 @@
 // locosim — HDF5 result writer (see hdf5_result_writer.h).
+// Rows are gathered column-major in a block; a full block is handed to a background thread
+// that writes it while the simulation fills the other block (double buffering), so on two
+// cores the run and the file I/O overlap. Only one thread touches the HDF5 library at any
+// time: attribute writes and commit wait until the background write is done.
 #include "io/hdf5_result_writer.h"
 
 #include <H5Cpp.h>
 
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace locosim {
-
-struct Hdf5ResultWriter::File {
-  H5::H5File h5;
-  ChannelLayout layout;
-  std::vector<H5::DataSet> datasets;
-  std::set<std::string> groups{"/"};
-  std::vector<double> block;        // row size × rows_per_block, column-major: block[k·R + r]
-  std::vector<double> column_block; // a multi-column channel's part of the block, row-major
-  std::vector<std::uint8_t> byte_block;
-  std::vector<std::int32_t> int_block;
-  hsize_t rows_in_block = 0;
-  hsize_t rows_written = 0;
-
-  H5::Group openGroup(const std::string& path) {
-    if (path.empty() || path == "/") return h5.openGroup("/");
-    std::string partial;
-    std::size_t start = 1;
-    while (start <= path.size()) {
-      const std::size_t end = path.find('/', start);
-      partial = path.substr(0, end == std::string::npos ? path.size() : end);
-      if (!groups.count(partial)) {
-        h5.createGroup(partial);
-        groups.insert(partial);
-      }
-      if (end == std::string::npos) break;
-      start = end + 1;
-    }
-    return h5.openGroup(path);
-  }
-};
 
 namespace {
 
@@ -68,6 +47,136 @@ std::string parentOf(const std::string& path) {
 
 }  // namespace
 
+struct Hdf5ResultWriter::File {
+  H5::H5File h5;
+  ChannelLayout layout;
+  std::vector<H5::DataSet> datasets;
+  std::set<std::string> groups{"/"};
+  hsize_t block_rows = 0;           // R, rows per block (and chunk length)
+  // Blocks are left uninitialised: every value written to the file is set first.
+  std::unique_ptr<double[]> filling;  // row size × R, column-major: filling[k·R + r]
+  std::unique_ptr<double[]> writing;  // the block the background thread writes
+  hsize_t rows_filling = 0;
+  hsize_t rows_writing = 0;
+  hsize_t rows_written = 0;
+  std::vector<double> column_block; // a multi-column channel's part of a block, row-major
+  std::vector<std::uint8_t> byte_block;
+  std::vector<std::int32_t> int_block;
+
+  // Background writer.
+  std::thread thread;
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool pending = false;             // `writing` holds rows not yet written
+  bool stop = false;
+  std::exception_ptr error;
+
+  H5::Group openGroup(const std::string& path) {
+    if (path.empty() || path == "/") return h5.openGroup("/");
+    std::size_t start = 1;
+    while (start <= path.size()) {
+      const std::size_t end = path.find('/', start);
+      const std::string partial = path.substr(0, end == std::string::npos ? path.size() : end);
+      if (!groups.count(partial)) {
+        h5.createGroup(partial);
+        groups.insert(partial);
+      }
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    return h5.openGroup(path);
+  }
+
+  /// Appends `rows` rows of the column-major `block` to every dataset.
+  void writeBlock(const double* block, hsize_t rows) {
+    for (std::size_t c = 0; c < datasets.size(); ++c) {
+      const ChannelSpec& spec = layout.channels()[c];
+      const double* first = block + static_cast<std::size_t>(layout.offset(c)) * block_rows;
+      const hsize_t columns = static_cast<hsize_t>(spec.columns);
+      const std::size_t count = rows * columns;
+      const double* values = first;  // a one-column channel is already contiguous
+      if (columns > 1) {
+        column_block.resize(count);
+        for (hsize_t r = 0; r < rows; ++r)
+          for (hsize_t k = 0; k < columns; ++k) column_block[r * columns + k] = first[k * block_rows + r];
+        values = column_block.data();
+      }
+      const int rank = spec.columns == 1 ? 1 : 2;
+      const hsize_t new_dims[2] = {rows_written + rows, columns};
+      const hsize_t start[2] = {rows_written, 0};
+      const hsize_t extent[2] = {rows, columns};
+      H5::DataSet& dataset = datasets[c];
+      dataset.extend(new_dims);
+      H5::DataSpace file_space = dataset.getSpace();
+      file_space.selectHyperslab(H5S_SELECT_SET, extent, start);
+      H5::DataSpace memory_space(rank, extent);
+      switch (spec.type) {
+        case ChannelType::Float64:
+          dataset.write(values, H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
+          break;
+        case ChannelType::UInt8:
+          byte_block.assign(values, values + count);
+          dataset.write(byte_block.data(), H5::PredType::NATIVE_UINT8, memory_space, file_space);
+          break;
+        case ChannelType::Int32:
+          int_block.assign(values, values + count);
+          dataset.write(int_block.data(), H5::PredType::NATIVE_INT32, memory_space, file_space);
+          break;
+      }
+    }
+    rows_written += rows;
+  }
+
+  void runWriter() {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      changed.wait(lock, [this] { return pending || stop; });
+      if (!pending) return;  // stop with nothing left to write
+      lock.unlock();
+      std::exception_ptr failure;
+      try {
+        writeBlock(writing.get(), rows_writing);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      lock.lock();
+      if (failure && !error) error = failure;
+      pending = false;
+      changed.notify_all();
+    }
+  }
+
+  /// Blocks until the background thread has written what it was given; rethrows its error.
+  void waitIdle() {
+    std::unique_lock<std::mutex> lock(mutex);
+    changed.wait(lock, [this] { return !pending; });
+    if (error) std::rethrow_exception(error);
+  }
+
+  /// Hands the filled block to the background thread and starts filling the other one.
+  void handOff() {
+    waitIdle();
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      filling.swap(writing);
+      rows_writing = rows_filling;
+      pending = true;
+    }
+    changed.notify_all();
+    rows_filling = 0;
+  }
+
+  void stopWriter() {
+    if (!thread.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stop = true;
+    }
+    changed.notify_all();
+    thread.join();
+  }
+};
+
 Hdf5ResultWriter::Hdf5ResultWriter(std::string path, int rows_per_block)
     : path_(std::move(path)), rows_per_block_(rows_per_block) {
   H5::Exception::dontPrint();
@@ -83,6 +192,7 @@ Hdf5ResultWriter::Hdf5ResultWriter(std::string path, int rows_per_block)
 
 Hdf5ResultWriter::~Hdf5ResultWriter() {
   if (committed_ || !file_) return;
+  file_->stopWriter();
   try {
     file_->datasets.clear();
     file_->h5.close();
@@ -94,83 +204,46 @@ Hdf5ResultWriter::~Hdf5ResultWriter() {
 void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   File& f = *file_;
   f.layout = layout;
-  f.block.assign(static_cast<std::size_t>(rows_per_block_) * layout.rowSize(), 0.0);
+  f.block_rows = static_cast<hsize_t>(rows_per_block_);
+  f.filling.reset(new double[f.block_rows * layout.rowSize()]);
+  f.writing.reset(new double[f.block_rows * layout.rowSize()]);
   for (const ChannelSpec& spec : layout.channels()) {
     f.openGroup(parentOf(spec.path));
     const int rank = spec.columns == 1 ? 1 : 2;
     const hsize_t dims[2] = {0, static_cast<hsize_t>(spec.columns)};
     const hsize_t max_dims[2] = {H5S_UNLIMITED, static_cast<hsize_t>(spec.columns)};
-    const hsize_t chunk[2] = {static_cast<hsize_t>(rows_per_block_), static_cast<hsize_t>(spec.columns)};
+    const hsize_t chunk[2] = {f.block_rows, static_cast<hsize_t>(spec.columns)};
     H5::DataSpace space(rank, dims, max_dims);
     H5::DSetCreatPropList properties;
     properties.setChunk(rank, chunk);
     properties.setFillTime(H5D_FILL_TIME_NEVER);  // every chunk is written whole: no fill pass
-    H5::DataSet dataset = f.h5.createDataSet(spec.path, nativeType(spec.type), space, properties);
+    H5::DSetAccPropList access;
+    access.setChunkCache(0, 0, 1.0);  // whole chunks go straight to the file, not via a cache copy
+    H5::DataSet dataset = f.h5.createDataSet(spec.path, nativeType(spec.type), space, properties, access);
     writeStringAttribute(dataset, "units", spec.unit);
     writeStringAttribute(dataset, "description", spec.description);
     f.datasets.push_back(dataset);
   }
+  f.thread = std::thread([&f] { f.runWriter(); });
 }
 
 void Hdf5ResultWriter::appendRow(const double* row) {
   File& f = *file_;
   const int size = f.layout.rowSize();
-  double* column = f.block.data() + f.rows_in_block;
-  for (int k = 0; k < size; ++k, column += rows_per_block_) *column = row[k];
-  if (++f.rows_in_block == static_cast<hsize_t>(rows_per_block_)) flush();
-}
-
-void Hdf5ResultWriter::flush() {
-  File& f = *file_;
-  if (f.rows_in_block == 0) return;
-  const hsize_t R = static_cast<hsize_t>(rows_per_block_);
-  for (std::size_t c = 0; c < f.datasets.size(); ++c) {
-    const ChannelSpec& spec = f.layout.channels()[c];
-    const double* first = f.block.data() + static_cast<std::size_t>(f.layout.offset(c)) * R;
-    const hsize_t columns = static_cast<hsize_t>(spec.columns);
-    const std::size_t count = f.rows_in_block * columns;
-    const double* values = first;  // a one-column channel is already contiguous
-    if (columns > 1) {
-      f.column_block.resize(count);
-      for (hsize_t r = 0; r < f.rows_in_block; ++r)
-        for (hsize_t k = 0; k < columns; ++k) f.column_block[r * columns + k] = first[k * R + r];
-      values = f.column_block.data();
-    }
-
-    const int rank = spec.columns == 1 ? 1 : 2;
-    const hsize_t new_dims[2] = {f.rows_written + f.rows_in_block, columns};
-    const hsize_t start[2] = {f.rows_written, 0};
-    const hsize_t extent[2] = {f.rows_in_block, columns};
-    H5::DataSet& dataset = f.datasets[c];
-    dataset.extend(new_dims);
-    H5::DataSpace file_space = dataset.getSpace();
-    file_space.selectHyperslab(H5S_SELECT_SET, extent, start);
-    H5::DataSpace memory_space(rank, extent);
-    switch (spec.type) {
-      case ChannelType::Float64:
-        dataset.write(values, H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
-        break;
-      case ChannelType::UInt8:
-        f.byte_block.assign(values, values + count);
-        dataset.write(f.byte_block.data(), H5::PredType::NATIVE_UINT8, memory_space, file_space);
-        break;
-      case ChannelType::Int32:
-        f.int_block.assign(values, values + count);
-        dataset.write(f.int_block.data(), H5::PredType::NATIVE_INT32, memory_space, file_space);
-        break;
-    }
-  }
-  f.rows_written += f.rows_in_block;
-  f.rows_in_block = 0;
+  double* column = f.filling.get() + f.rows_filling;
+  for (int k = 0; k < size; ++k, column += f.block_rows) *column = row[k];
+  if (++f.rows_filling == f.block_rows) f.handOff();
 }
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name, const std::string& value) {
+  file_->waitIdle();
   H5::Group g = file_->openGroup(group);
   writeStringAttribute(g, name, value);
 }
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name,
                                     const std::vector<double>& value, const std::string& unit) {
+  file_->waitIdle();
   H5::Group g = file_->openGroup(group);
   const hsize_t dims[1] = {value.size()};
   H5::DataSpace space = value.size() == 1 ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(1, dims);
@@ -180,9 +253,12 @@ void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string&
 }
 
 void Hdf5ResultWriter::commit() {
-  flush();
-  file_->datasets.clear();
-  file_->h5.close();
+  File& f = *file_;
+  if (f.rows_filling > 0) f.handOff();
+  f.waitIdle();
+  f.stopWriter();
+  f.datasets.clear();
+  f.h5.close();
   // Remove an older result first: renaming over an existing file makes ext4 flush the new
   // one to disk synchronously (auto_da_alloc), which costs more than the whole run.
   std::error_code ignored;

@@ -1,7 +1,8 @@
 // locosim — results written to an HDF5 file.
 // Owns: one HDF5 file per run. Every channel becomes a chunked, extendible dataset
 // ((n_steps) or (n_steps × columns)) with "units" and "description" attributes. Rows are
-// buffered and written a block at a time. The file is written under "<path>.partial" and
+// buffered and written a block at a time by a background thread, so the run and the file
+// I/O overlap. The file is written under "<path>.partial" and
 // renamed to <path> only by commit(); a writer destroyed without commit() deletes it, so a
 // failed or interrupted run never leaves a file that looks complete. The HDF5 library is
 // kept out of this header.
@@ -34,7 +35,6 @@ class Hdf5ResultWriter : public ResultSink {
 
  private:
   struct File;
-  void flush();
 
   std::string path_;
   int rows_per_block_;
