@@ -4,8 +4,10 @@
 # Creep target (Fig 6.26): 0.1 up to 45 km/h; above, the creep in {0, 0.01, …, 1} that
 # maximises the wet Polach force at the current speed.
 # Initial speed 10 km/h: above the 5 km/h where real locomotives leave the starting mode
-# for creep control (SPEC.md §2), and where the explicit 1 ms step resolves the stiff
-# small-creep contact (its eigenvalue ≈ −4600/V s⁻¹ for this wheelset).
+# for creep control (SPEC.md §2); the slip controller's gains are tuned for creep mode.
+# (At small creep the contact eigenvalue is ≈ 4600/V s⁻¹ on dry and ≈ 2350/V on wet rail
+# for this wheelset; below the speed where one 1 ms step no longer resolves it the model
+# sub-steps, see docs/control.md.)
 description: "Case 2: wet rail, accelerate from 10 km/h towards 70 km/h, P-only slip control (single wheelset)"
 model: single_wheelset
 

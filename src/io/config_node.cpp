@@ -29,6 +29,14 @@ std::string formatNumber(double value) {
   return out.str();
 }
 
+/// A number as it goes into the resolved config: 15 significant digits, so 1.067 stays 1.067.
+std::string resolvedNumber(double value) {
+  std::ostringstream out;
+  out.precision(15);
+  out << value;
+  return out.str();
+}
+
 std::string joinPath(const std::string& parent, const std::string& key) {
   if (key.empty()) return parent;
   if (parent.empty()) return key;
@@ -172,14 +180,14 @@ double ConfigNode::number(const std::string& key, const NumberRule& rule) const 
   }
   if (!ok) fail(key, "is not a number; expected " + rule.describe());
   if (!rule.accepts(parsed)) fail(key, "is out of range; expected " + rule.describe());
-  resolved_[key] = parsed;
+  resolved_[key] = resolvedNumber(parsed);
   return parsed;
 }
 
 double ConfigNode::number(const std::string& key, double fallback, const NumberRule& rule) const {
   if (has(key)) return number(key, rule);
   lookup(key);
-  resolved_[key] = fallback;
+  resolved_[key] = resolvedNumber(fallback);
   return fallback;
 }
 
@@ -334,6 +342,10 @@ void ConfigNode::rejectUnknownKeys() const {
   };
   walk(document_->root, "");
 }
+
+void ConfigNode::record(const std::string& key, const YAML::Node& value) const { resolved_[key] = value; }
+
+std::string ConfigNode::numberText(double value) { return resolvedNumber(value); }
 
 std::string ConfigNode::resolvedText() const {
   YAML::Emitter out;

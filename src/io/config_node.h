@@ -69,6 +69,11 @@ class ConfigNode {
   /// Throws for the first key in the whole document that was never read, naming the keys
   /// that are valid at that place. Call once, on the root, after reading everything.
   void rejectUnknownKeys() const;
+  /// Puts `value` under `key` in the resolved config (for values that come from elsewhere,
+  /// e.g. built-in friction conditions a schedule uses).
+  void record(const std::string& key, const YAML::Node& value) const;
+  /// How a number is written into the resolved config (15 significant digits).
+  static std::string numberText(double value);
   /// The config as read, with every default filled in (YAML text).
   std::string resolvedText() const;
 

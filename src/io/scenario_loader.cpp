@@ -1,6 +1,8 @@
 // locosim — scenario config loader (see scenario_loader.h and docs/config.md).
 #include "io/scenario_loader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -18,6 +20,9 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   SimulationSettings& sim = sc.simulation;
   sim.duration_s = node.number("duration_s", NumberRule::above(0.0, 1e6, "s"));
   sim.step_s = node.number("step_s", NumberRule::above(0.0, 0.1, "s"));
+  const double steps = sim.duration_s / sim.step_s;
+  if (std::fabs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps))
+    node.fail("duration_s", "must be a whole multiple of simulation.step_s = " + std::to_string(sim.step_s) + " s");
   const double control_period = node.number("control_period_s", sim.step_s, NumberRule::above(0.0, 1.0, "s"));
   const double ratio = control_period / sim.step_s;
   if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-6)
@@ -60,9 +65,12 @@ void readPowerPlant(const ConfigNode& node, Scenario& sc) {
   pp.alternator_lag_s = node.number("alternator_lag_s", NumberRule::between(0.0, 100.0, "s"));
   pp.motor_lag_s = node.number("motor_lag_s", NumberRule::between(0.0, 10.0, "s"));
   pp.motor_torque_limit_Nm = node.number("motor_torque_limit_Nm", NumberRule::above(0.0, 1e7, "N*m at the axle"));
-  if (const auto limit = node.optionalNumber("speed_limit_kmh", NumberRule::above(0.0, 400.0, "km/h")))
+  if (const auto limit = node.optionalNumber("speed_limit_kmh", NumberRule::above(0.0, 400.0, "km/h"))) {
     pp.speed_limit_m_s = kmhToMps(*limit);
-  pp.speed_limit_band_m_s = kmhToMps(node.number("speed_limit_band_kmh", 1.0, NumberRule::above(0.0, 50.0, "km/h")));
+    pp.speed_limit_band_m_s = kmhToMps(node.number("speed_limit_band_kmh", 1.0, NumberRule::above(0.0, 50.0, "km/h")));
+  } else if (node.has("speed_limit_band_kmh")) {
+    node.fail("speed_limit_band_kmh", "has no effect without power_plant.speed_limit_kmh; set both or neither");
+  }
 
   std::vector<NotchSchedule::Point> points;
   for (const ConfigNode& item : node.list("notch_schedule")) {
@@ -96,9 +104,28 @@ PolachFriction readFrictionCondition(const ConfigNode& node) {
 void readFriction(const ConfigNode& node, Scenario& sc) {
   if (node.has("conditions")) {
     const ConfigNode conditions = node.child("conditions");
-    for (const std::string& name : conditions.names())
+    for (const std::string& name : conditions.names()) {
+      const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+      });
+      if (!valid) conditions.fail(name, "is not a valid condition name; expected letters, digits, '_' or '-'");
       sc.friction.define(name, readFrictionCondition(conditions.child(name)));
+    }
   }
+  // The resolved config lists every condition, built-in ones included, so a result
+  // file carries all the parameters it was computed with.
+  YAML::Node all(YAML::NodeType::Map);
+  for (int i = 0; i < sc.friction.size(); ++i) {
+    const PolachFriction& f = sc.friction.get(i).parameters;
+    YAML::Node entry(YAML::NodeType::Map);
+    entry["mu_s"] = ConfigNode::numberText(f.mu_static);
+    entry["A"] = ConfigNode::numberText(f.ratio_A);
+    entry["B_s_per_m"] = ConfigNode::numberText(f.decay_B_s_per_m);
+    entry["kA"] = ConfigNode::numberText(f.reduction_kA);
+    entry["kS"] = ConfigNode::numberText(f.reduction_kS);
+    all[sc.friction.get(i).name] = entry;
+  }
+  node.record("conditions", all);
   std::vector<FrictionSchedule::Segment> segments;
   std::string axis_key;
   for (const ConfigNode& item : node.list("schedule")) {

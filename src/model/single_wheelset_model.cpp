@@ -1,6 +1,7 @@
 // locosim — single-wheelset reference model (see single_wheelset_model.h).
 #include "model/single_wheelset_model.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -41,7 +42,7 @@ struct Channels {
                        ChannelType::Int32});
     omega = l.add({"/axles/omega", 1, "rad/s", "wheelset angular speed"});
     wheel_speed = l.add({"/axles/wheel_speed", 1, "m/s", "wheel circumferential speed ω·r"});
-    creep = l.add({"/axles/creep", 1, "1", "creep (ω·r − V)/max(V, floor) (6.13)"});
+    creep = l.add({"/axles/creep", 1, "1", "creep (ω·r − V)/max(|V|, floor) (6.13)"});
     slip_velocity = l.add({"/axles/slip_velocity", 1, "m/s", "slip velocity ω·r − V (6.15)"});
     creep_target = l.add({"/axles/creep_target", 1, "1", "slip controller's creep target s_opt"});
     torque_ref = l.add({"/axles/torque_ref", 1, "N*m",
@@ -99,12 +100,36 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
 
   State x{sc.initial_speed_m_s / r, sc.initial_speed_m_s, 0.0};  // pure rolling at start
 
+  // Low-speed guard. At small creep the creep dynamics have the eigenvalue
+  // λ = r²·k_axle/(J·max(|V|, floor)) (k_axle: the axle's Kalker slope, two wheels), which
+  // grows without bound as V → 0; explicit Heun needs h·λ < 2. Steps with h·λ above
+  // kMaxStepTimesRate are split into equal sub-steps (torque interpolated linearly), so a
+  // start from low speed stays resolved while the reference studies keep one step per row.
+  constexpr double kMaxStepTimesRate = 1.5;
+  double stiffest_slope = 0.0;
+  for (const PolachFriction& f : friction) stiffest_slope = std::max(stiffest_slope, 2.0 * polachSmallCreepSlope(sc.contact, f));
+  const double contact_rate = r * r * stiffest_slope / J;  // λ·V [m/s²]
+  constexpr int kMaxSubsteps = 100;
+  auto substepsFor = [&](double t, double speed) {
+    const double rate = contact_rate / std::max(std::fabs(speed), sim.creep_speed_floor_m_s);
+    const double needed = std::ceil(h * rate / kMaxStepTimesRate);
+    if (!(needed <= kMaxSubsteps))
+      throw SimulationError("contact too stiff for the step at t = " + formatTime(t) + " s: axle 1 creep dynamics (" +
+                            formatTime(rate) + " 1/s at " + formatTime(speed) + " m/s) would need " +
+                            formatTime(needed) + " sub-steps of simulation.step_s = " + formatTime(h) +
+                            " s; reduce step_s, raise creep_speed_floor_m_s, or check the wheelset inertia");
+    return std::max(1, static_cast<int>(needed));
+  };
+
   // Signals sampled at the last control instant and held (zero-order hold).
   double notch = 0.0, effort_demand = 0.0, creep_target = 0.0, torque_command = 0.0, reduction = 0.0;
   bool power_limited = false;
   // Contact quantities of Heun's first stage, i.e. at the start of the step.
   struct ContactSample { double creep, slip_velocity, force, resistance; int condition; } sample{};
-  double torque_start = 0.0, torque_end = 0.0;
+  bool take_sample = true;  // the first stage of the first sub-step is the start of the row
+  double torque_start = 0.0, torque_end = 0.0;   // over the output step
+  double torque_a = 0.0, torque_b = 0.0;         // over the current sub-step
+  double reference_start = 0.0;
 
   auto derivative = [&](int stage, double t, const State& s, State& dsdt) {
     const double V = constant_speed ? sc.initial_speed_m_s : s[kSpeed];
@@ -114,10 +139,10 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     const int condition = sc.friction_schedule.conditionAt(t, s[kPosition]);
     const double force = 2.0 * polachCreepForce(wheel_load, creep, slip_velocity, sc.contact, friction[condition]);
     const double opposing = resistance.total(V);
-    dsdt[kOmega] = ((stage == 0 ? torque_start : torque_end) - force * r) / J;
+    dsdt[kOmega] = ((stage == 0 ? torque_a : torque_b) - force * r) / J;
     dsdt[kSpeed] = constant_speed ? 0.0 : (axles * force - opposing) / train_mass;
     dsdt[kPosition] = V;
-    if (stage == 0) sample = ContactSample{creep, slip_velocity, force, opposing, condition};
+    if (stage == 0 && take_sample) sample = ContactSample{creep, slip_velocity, force, opposing, condition};
   };
 
   auto record = [&](double t, const State& s) {
@@ -136,7 +161,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     row[ch.creep] = sample.creep;
     row[ch.slip_velocity] = sample.slip_velocity;
     row[ch.creep_target] = creep_target;
-    row[ch.torque_ref] = plant.referenceTorque();
+    row[ch.torque_ref] = reference_start;
     row[ch.torque_command] = torque_command;
     row[ch.torque] = torque_start;
     row[ch.creep_force] = sample.force;
@@ -148,14 +173,17 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     sink.appendRow(row.data());
   };
 
-  // Checks the state at the start of a step and the creep Heun's first stage found there, so
-  // a blow-up is reported at the first recorded time it shows, at no extra evaluation.
-  auto checkHealth = [&](double t, const State& s) {
+  // A state that is no longer finite: reported at the start of the step that meets it.
+  auto checkState = [&](double t, const State& s) {
     const char* bad = !std::isfinite(s[kOmega]) ? "axle 1 omega"
                       : !std::isfinite(s[kSpeed]) ? "vehicle speed"
-                      : !std::isfinite(s[kPosition]) ? "vehicle position"
-                      : !std::isfinite(sample.force) ? "axle 1 creep_force" : nullptr;
+                      : !std::isfinite(s[kPosition]) ? "vehicle position" : nullptr;
     if (bad) throw SimulationError("numerical blow-up at t = " + formatTime(t) + " s: " + bad + " is not finite");
+  };
+  // The contact Heun's first stage found at the start of the row, at no extra evaluation.
+  auto checkContact = [&](double t) {
+    if (!std::isfinite(sample.force))
+      throw SimulationError("numerical blow-up at t = " + formatTime(t) + " s: axle 1 creep_force is not finite");
     if (std::fabs(sample.creep) > sim.max_creep)
       throw SimulationError("runaway wheel spin at t = " + formatTime(t) + " s: axle 1 creep = " +
                             formatTime(sample.creep) + " exceeds simulation.max_creep = " + formatTime(sim.max_creep));
@@ -177,12 +205,21 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
       torque_command = plant.limitTorque(plant.referenceTorque() + reduction);
       commands[0] = torque_command;
     }
+    checkState(t, x);
     torque_start = plant.wheelTorque(0);
+    reference_start = plant.referenceTorque();
     const State x_start = x;
     plant.advance(effort_demand, commands.data());
     torque_end = plant.wheelTorque(0);
-    heunStep(x, t, h, derivative);
-    checkHealth(t, x_start);
+    const int substeps = substepsFor(t, constant_speed ? sc.initial_speed_m_s : x[kSpeed]);
+    const double hs = h / substeps;
+    for (int j = 0; j < substeps; ++j) {
+      take_sample = j == 0;
+      torque_a = torque_start + (torque_end - torque_start) * j / substeps;
+      torque_b = torque_start + (torque_end - torque_start) * (j + 1) / substeps;
+      heunStep(x, t + j * hs, hs, derivative);
+    }
+    checkContact(t);
     record(t, x_start);
     if (n % progress_every == 0) {
       if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))
@@ -192,10 +229,13 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   }
   // Final row: the contact at the end state.
   const double t_end = steps * h;
-  torque_start = plant.wheelTorque(0);
+  torque_start = torque_a = plant.wheelTorque(0);
+  reference_start = plant.referenceTorque();
+  take_sample = true;
   State unused{};
+  checkState(t_end, x);
   derivative(0, t_end, x, unused);
-  checkHealth(t_end, x);
+  checkContact(t_end);
   record(t_end, x);
   if (monitor.progress) monitor.progress(1.0);
   return RunStatistics{t_end, steps};

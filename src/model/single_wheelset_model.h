@@ -5,9 +5,10 @@
 //   (M/n_m)·V̇ = F_a − (R + F_g)/n_m                 (6.20–6.21), or V held (Case 1)
 //   ẋ = V
 // F_a is twice the Polach force of one wheel at Q = m_loco·g/(2·n_m) (6.18–6.19).
-// Mechanical states (ω, V, x) are integrated with Heun's method at the fixed step; the
-// power-plant lags advance exactly over each step; the controller is sampled every
-// control period. Frame: x forward; ω positive when rolling forward.
+// Mechanical states (ω, V, x) are integrated with Heun's method at the fixed step (split
+// into sub-steps only where low speed makes the contact too stiff for it); the power-plant
+// lags advance exactly over each step; the controller is sampled every control period.
+// Frame: x forward; ω positive when rolling forward.
 #pragma once
 
 #include "core/model.h"

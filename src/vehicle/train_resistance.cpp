@@ -1,6 +1,7 @@
 // locosim — train resistance (see train_resistance.h).
 #include "vehicle/train_resistance.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.h"
@@ -19,10 +20,14 @@ TrainResistance::TrainResistance(const TrainComposition& train, ResistanceModel 
 }
 
 double TrainResistance::propulsion(double speed_m_s) const {
-  if (model_ == ResistanceModel::None || speed_m_s == 0.0) return 0.0;
-  const double v_kmh = mpsToKmh(std::fabs(speed_m_s));
-  const double magnitude = constant_N_ + linear_N_per_kmh_ * v_kmh + square_N_per_kmh2_ * v_kmh * v_kmh;
-  return speed_m_s > 0.0 ? magnitude : -magnitude;
+  if (model_ == ResistanceModel::None) return 0.0;
+  const double speed = std::fabs(speed_m_s);
+  // Below kStandstillBand the resistance falls linearly to zero: the constant Davis term
+  // would otherwise flip sign with V and make the speed chatter around standstill.
+  const double v_kmh = mpsToKmh(std::max(speed, kStandstillBand_m_s));
+  double magnitude = constant_N_ + linear_N_per_kmh_ * v_kmh + square_N_per_kmh2_ * v_kmh * v_kmh;
+  if (speed < kStandstillBand_m_s) magnitude *= speed / kStandstillBand_m_s;
+  return speed_m_s >= 0.0 ? magnitude : -magnitude;
 }
 
 }  // namespace locosim

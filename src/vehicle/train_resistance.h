@@ -7,6 +7,8 @@
 //   these units; they are converted here, nowhere else).
 //   Grade force F_g = M·g·sin(atan(i)) with i the grade (rise/run, uphill positive).
 // Curving resistance (F_cr of 6.21) is zero: the track is straight.
+// Near standstill (|v| < 0.01 m/s) R falls linearly to zero, a regularisation of the
+// static resistance that keeps the speed from chattering around V = 0.
 #pragma once
 
 namespace locosim {
@@ -30,6 +32,8 @@ class TrainResistance {
  public:
   TrainResistance() = default;
   TrainResistance(const TrainComposition& train, ResistanceModel model, double grade);
+
+  static constexpr double kStandstillBand_m_s = 0.01;
 
   /// Propulsion resistance R at speed v [N]; opposes motion, so odd in v, zero at rest.
   double propulsion(double speed_m_s) const;

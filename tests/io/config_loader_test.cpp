@@ -151,3 +151,24 @@ TEST(ScenarioLoader, ConfigDefinedConditionCanBeScheduledByPosition) {
 
 }  // namespace
 }  // namespace locosim
+
+namespace locosim {
+namespace {
+
+TEST(ScenarioLoader, ResolvedConfigReloadsToItself) {
+  for (const std::string& path : {kCase1, kCase2}) {
+    const Scenario first = loadScenario(path);
+    const Scenario again = loadScenarioText(first.resolved_config, "resolved.yaml");
+    EXPECT_EQ(again.resolved_config, first.resolved_config) << path;
+    EXPECT_NE(first.resolved_config.find("mu_s: 0.3"), std::string::npos) << "built-in wet parameters recorded";
+  }
+}
+
+TEST(ScenarioLoader, DurationMustBeWholeSteps) {
+  const std::string message = errorOf(replaced(readFile(kCase1), "duration_s: 10.0 ", "duration_s: 10.0005 "));
+  EXPECT_NE(message.find("simulation.duration_s = '10.0005': must be a whole multiple of simulation.step_s"),
+            std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace locosim

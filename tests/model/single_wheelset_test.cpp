@@ -91,20 +91,46 @@ TEST(SingleWheelsetModel, RunawayWheelSpinStopsWithTimeAndSignal) {
   }
 }
 
-TEST(SingleWheelsetModel, NumericalInstabilityIsDetected) {
-  Scenario sc = loadScenario(kConfigs + "case1_constant_speed.yaml");
-  // A wheelset inertia 10⁶ times too small makes the creep dynamics far too stiff for the
-  // 1 ms explicit step: the first creep force overshoots and the state explodes.
-  sc.wheelset.pitch_inertia_kg_m2 = 1e-3;
+TEST(SingleWheelsetModel, NonFiniteStateStopsWithTimeAndSignal) {
+  Scenario sc = loadScenario(kConfigs + "case2_acceleration.yaml");
+  sc.initial_speed_m_s = std::nan("");  // what a numerical blow-up leaves in the state
   try {
     run(sc);
     FAIL() << "expected a blow-up error";
   } catch (const SimulationError& e) {
-    const std::string message = e.what();
-    std::printf("[blow-up] %s\n", message.c_str());
-    EXPECT_TRUE(message.find("numerical blow-up at t = ") != std::string::npos ||
-                message.find("runaway wheel spin at t = ") != std::string::npos) << message;
-    EXPECT_NE(message.find("axle 1"), std::string::npos) << message;
+    EXPECT_STREQ(e.what(), "numerical blow-up at t = 0 s: axle 1 omega is not finite");
+  }
+}
+
+TEST(SingleWheelsetModel, LowSpeedStartTransmitsTheTorque) {
+  // From 1 km/h the small-creep eigenvalue is ≈ 9·10³ 1/s (creep floor 0.5 m/s): 4.6 times
+  // the 1 ms step's stability limit. The low-speed guard sub-steps. Notch 2 stays below
+  // adhesion, so the slip controller does not take part.
+  Scenario sc = loadScenario(kConfigs + "case2_acceleration.yaml");
+  sc.initial_speed_m_s = 1.0 / 3.6;
+  sc.simulation.duration_s = 3.0;
+  sc.notch = NotchSchedule({{0.0, 0.0}, {2.0, 2.0}});
+  sc.control.enabled = false;
+  const MemoryResults r = run(sc);
+  const auto creep = r.series("/axles/creep"), force = r.series("/axles/creep_force");
+  const auto torque = r.series("/axles/torque"), v = r.series("/vehicle/speed");
+  // Unresolved, the explicit step settles on a spurious braking state (negative creep and
+  // force under a driving torque). Resolved, the wheel transmits its torque: F·r ≈ T.
+  for (std::size_t i = 1000; i < creep.size(); ++i) {
+    ASSERT_GT(creep[i], 0.0) << "at row " << i;
+    ASSERT_NEAR(force[i] * sc.wheelset.wheel_radius_m, torque[i], 0.02 * torque[i]) << "at row " << i;
+  }
+  EXPECT_GT(v.back(), v.front());
+}
+
+TEST(SingleWheelsetModel, TooStiffContactForTheStepIsReported) {
+  Scenario sc = loadScenario(kConfigs + "case1_constant_speed.yaml");
+  sc.wheelset.pitch_inertia_kg_m2 = 1e-3;  // 10⁶ times too small
+  try {
+    run(sc);
+    FAIL() << "expected a step-size error";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("contact too stiff for the step at t = 0 s"), std::string::npos) << e.what();
   }
 }
 
