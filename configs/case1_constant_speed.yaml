@@ -58,7 +58,8 @@ friction:
 
 control:
   enabled: true
-  kp_Nm: 3.0e6                 # K_P [N m per unit creep]
+  kp_Nm: 1.5e6                 # K_P [N m per unit creep]; with the 33 ms motor lag the creep loop
+                               # is damped at zeta ≈ 0.27 at 20 km/h (docs/control.md)
   ki_Nm_per_s: 1.0e7           # K_I [N m per unit creep per s]
   creep_target:
     type: per_condition        # s_opt by rail condition

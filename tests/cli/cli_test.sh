@@ -39,7 +39,7 @@ expect_in "real-time factor" "$work/out" "valid run summary"
 [ -s "$work/results/short.h5" ] || fail "default output: results/short.h5 missing"
 
 # Bad key, bad value, missing file: exit 2, message names file, key, value; no file written.
-sed 's/kp_Nm: 3.0e6/kp_Nm: fast/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/bad_value.yaml"
+sed 's/kp_Nm: 1.5e6/kp_Nm: fast/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/bad_value.yaml"
 "$locosim" run "$work/bad_value.yaml" -o "$work/bad.h5" >"$work/out" 2>&1; expect_code 2 $? "bad value"
 expect_in "bad_value.yaml:" "$work/out" "bad value"
 expect_in "control.kp_Nm = 'fast': is not a number" "$work/out" "bad value"

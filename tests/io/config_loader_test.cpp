@@ -52,7 +52,7 @@ TEST(ScenarioLoader, Case1LoadsTheReferenceValues) {
   EXPECT_EQ(sc.simulation.control_every_steps, 1);
   EXPECT_EQ(sc.friction_schedule.segments().size(), 3u);
   EXPECT_EQ(sc.friction.get(sc.friction_schedule.conditionAt(7.0, 0.0)).name, "wet");
-  EXPECT_DOUBLE_EQ(sc.control.gains.kp_Nm, 3.0e6);
+  EXPECT_DOUBLE_EQ(sc.control.gains.kp_Nm, 1.5e6);
   EXPECT_NE(sc.resolved_config.find("creep_speed_floor_m_s"), std::string::npos);
 }
 
@@ -89,8 +89,8 @@ TEST(ScenarioLoader, UnknownKeyIsNamedWithTheValidOnes) {
 }
 
 TEST(ScenarioLoader, OutOfRangeValueIsNamedWithTheRange) {
-  const std::string message = errorOf(replaced(readFile(kCase1), "kp_Nm: 3.0e6", "kp_Nm: -3.0e6"));
-  EXPECT_NE(message.find("control.kp_Nm = '-3.0e6': is out of range; expected a finite number in 0"), std::string::npos)
+  const std::string message = errorOf(replaced(readFile(kCase1), "kp_Nm: 1.5e6", "kp_Nm: -1.5e6"));
+  EXPECT_NE(message.find("control.kp_Nm = '-1.5e6': is out of range; expected a finite number in 0"), std::string::npos)
       << message;
   EXPECT_NE(message.find("[N*m per unit creep]"), std::string::npos) << message;
   EXPECT_NE(message.find("bad.yaml:"), std::string::npos) << message;
