@@ -20,6 +20,7 @@ add_executable(locosim_tests
 )
 target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(locosim_tests PRIVATE LOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(locosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(locosim_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.locosim_command

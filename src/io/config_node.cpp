@@ -167,18 +167,23 @@ YAML::Node ConfigNode::value(const std::string& key) const {
   return found;
 }
 
-double ConfigNode::number(const std::string& key, const NumberRule& rule) const {
-  const YAML::Node found = value(key);
-  double parsed = 0.0;
-  bool ok = found.IsScalar();
-  if (ok) {
-    try {
-      parsed = found.as<double>();
-    } catch (const YAML::BadConversion&) {
-      ok = false;
-    }
+namespace {
+/// Converts a scalar node to T; false if it is not a scalar or does not convert.
+template <class T>
+bool convertScalar(const YAML::Node& node, T& out) {
+  if (!node.IsScalar()) return false;
+  try {
+    out = node.as<T>();
+    return true;
+  } catch (const YAML::BadConversion&) {
+    return false;
   }
-  if (!ok) fail(key, "is not a number; expected " + rule.describe());
+}
+}  // namespace
+
+double ConfigNode::number(const std::string& key, const NumberRule& rule) const {
+  double parsed = 0.0;
+  if (!convertScalar(value(key), parsed)) fail(key, "is not a number; expected " + rule.describe());
   if (!rule.accepts(parsed)) fail(key, "is out of range; expected " + rule.describe());
   resolved_[key] = resolvedNumber(parsed);
   return parsed;
@@ -198,18 +203,9 @@ std::optional<double> ConfigNode::optionalNumber(const std::string& key, const N
 }
 
 long long ConfigNode::integer(const std::string& key, long long min, long long max) const {
-  const YAML::Node found = value(key);
   long long parsed = 0;
-  bool ok = found.IsScalar();
-  if (ok) {
-    try {
-      parsed = found.as<long long>();
-    } catch (const YAML::BadConversion&) {
-      ok = false;
-    }
-  }
   const std::string expected = "expected an integer in " + std::to_string(min) + " … " + std::to_string(max);
-  if (!ok) fail(key, "is not an integer; " + expected);
+  if (!convertScalar(value(key), parsed)) fail(key, "is not an integer; " + expected);
   if (parsed < min || parsed > max) fail(key, "is out of range; " + expected);
   resolved_[key] = parsed;
   return parsed;
@@ -223,17 +219,8 @@ long long ConfigNode::integer(const std::string& key, long long fallback, long l
 }
 
 bool ConfigNode::boolean(const std::string& key) const {
-  const YAML::Node found = value(key);
   bool parsed = false;
-  bool ok = found.IsScalar();
-  if (ok) {
-    try {
-      parsed = found.as<bool>();
-    } catch (const YAML::BadConversion&) {
-      ok = false;
-    }
-  }
-  if (!ok) fail(key, "is not a boolean; expected true or false");
+  if (!convertScalar(value(key), parsed)) fail(key, "is not a boolean; expected true or false");
   resolved_[key] = parsed;
   return parsed;
 }

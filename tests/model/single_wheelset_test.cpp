@@ -10,17 +10,13 @@
 #include "core/scenario_runner.h"
 #include "io/memory_results.h"
 #include "io/scenario_loader.h"
+#include "support/scenario_runs.h"
 
 namespace locosim {
 namespace {
 
-const std::string kConfigs = std::string(LOCOSIM_SOURCE_DIR) + "/configs/";
-
-MemoryResults run(const Scenario& scenario) {
-  MemoryResults results;
-  runScenario(scenario, results);
-  return results;
-}
+using test::kConfigs;
+MemoryResults run(const Scenario& scenario) { return test::runInMemory(scenario); }
 
 /// Trapezoidal ∫ a·b dt over the recorded rows.
 double integrateProduct(const std::vector<double>& t, const std::vector<double>& a, const std::vector<double>& b) {

@@ -1,0 +1,21 @@
+// Test support: the shipped configs and a run into memory.
+#pragma once
+
+#include <string>
+
+#include "core/scenario_runner.h"
+#include "io/memory_results.h"
+
+namespace locosim::test {
+
+/// configs/ of the source tree, with a trailing slash.
+inline const std::string kConfigs = std::string(LOCOSIM_SOURCE_DIR) + "/configs/";
+
+/// Runs `scenario` to the end and returns every row.
+inline MemoryResults runInMemory(const Scenario& scenario) {
+  MemoryResults results;
+  runScenario(scenario, results);
+  return results;
+}
+
+}  // namespace locosim::test
