@@ -10,7 +10,11 @@ add_library(locosim_lib STATIC
   io/config_node.cpp
   io/hdf5_result_writer.cpp
   io/scenario_loader.cpp
+  model/locomotive_description.cpp
   model/single_wheelset_model.cpp
+  model/traction_channels.cpp
+  model/locomotive_forces.cpp
+  model/locomotive_model.cpp
   powertrain/notch_schedule.cpp
   powertrain/power_plant.cpp
   powertrain/tractive_effort.cpp

@@ -15,6 +15,8 @@ add_executable(locosim_tests
   io/hdf5_result_writer_test.cpp
   model/single_wheelset_test.cpp
   model/reference_studies_test.cpp
+  model/locomotive_model_test.cpp
+  model/locomotive_description_test.cpp
   powertrain/power_plant_test.cpp
   vehicle/train_resistance_test.cpp
 )

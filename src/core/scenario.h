@@ -3,6 +3,7 @@
 // (io/scenario_loader.cpp fills it from a YAML file and rejects bad input). No YAML here.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/units.h"
@@ -12,6 +13,7 @@
 #include "contact/polach.h"
 #include "control/creep_target.h"
 #include "control/pi_slip_controller.h"
+#include "model/locomotive_description.h"
 #include "powertrain/notch_schedule.h"
 #include "powertrain/power_plant.h"
 #include "vehicle/train_resistance.h"
@@ -56,6 +58,10 @@ struct Scenario {
 
   TrainComposition train;
   ResistanceModel resistance = ResistanceModel::ModifiedDavis;
+  /// The full model applies the locomotive's own share of the Davis resistance separately.
+  ResistanceModel locomotive_resistance = ResistanceModel::ModifiedDavis;
+  /// The full locomotive (model: locomotive); null for the single-wheelset model.
+  std::shared_ptr<const LocomotiveDescription> locomotive;
   double grade = 0.0;            ///< rise/run, uphill positive [-]
 
   WheelsetData wheelset;

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "model/locomotive_model.h"
 #include "model/single_wheelset_model.h"
 
 #ifndef LOCOSIM_VERSION
@@ -17,6 +18,7 @@ const char* locosimVersion() { return LOCOSIM_VERSION; }
 
 std::unique_ptr<Model> makeModel(const Scenario& scenario) {
   if (scenario.model == "single_wheelset") return std::make_unique<SingleWheelsetModel>(scenario);
+  if (scenario.model == "locomotive") return std::make_unique<LocomotiveModel>(scenario);
   throw std::invalid_argument("unknown model '" + scenario.model + "'");
 }
 

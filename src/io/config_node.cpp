@@ -294,6 +294,37 @@ std::vector<ConfigNode> ConfigNode::list(const std::string& key) const {
   return items;
 }
 
+std::vector<double> ConfigNode::numberList(const std::string& key, const NumberRule& rule) const {
+  const YAML::Node found = value(key);
+  if (!found.IsSequence() || found.size() == 0) fail(key, "is not a non-empty list; expected [" + rule.describe() + ", …]");
+  std::vector<double> values;
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    double parsed = 0.0;
+    if (!convertScalar(found[i], parsed) || !rule.accepts(parsed))
+      throw ConfigError(markText(document_->file, found[i].Mark()) + ": " + pathOf(key) + "[" + std::to_string(i) +
+                        "] = " + oneLine(found[i]) + ": expected " + rule.describe());
+    values.push_back(parsed);
+    resolved.push_back(resolvedNumber(parsed));
+  }
+  resolved_[key] = resolved;
+  return values;
+}
+
+std::vector<std::string> ConfigNode::textList(const std::string& key) const {
+  const YAML::Node found = value(key);
+  if (!found.IsSequence() || found.size() == 0) fail(key, "is not a non-empty list; expected [name, …]");
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (!found[i].IsScalar())
+      throw ConfigError(markText(document_->file, found[i].Mark()) + ": " + pathOf(key) + "[" + std::to_string(i) +
+                        "] = " + oneLine(found[i]) + ": expected a name");
+    values.push_back(found[i].Scalar());
+  }
+  resolved_[key] = found;
+  return values;
+}
+
 std::vector<std::string> ConfigNode::names() const {
   std::vector<std::string> keys;
   for (const auto& entry : node_) keys.push_back(entry.first.Scalar());

@@ -58,6 +58,10 @@ class ConfigNode {
   /// Optional value without a default.
   std::optional<double> optionalNumber(const std::string& key, const NumberRule& rule) const;
 
+  /// A required non-empty list of numbers / of texts.
+  std::vector<double> numberList(const std::string& key, const NumberRule& rule) const;
+  std::vector<std::string> textList(const std::string& key) const;
+
   bool has(const std::string& key) const;
   /// A required mapping.
   ConfigNode child(const std::string& key) const;

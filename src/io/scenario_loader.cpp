@@ -14,7 +14,7 @@
 namespace locosim {
 namespace {
 
-const std::vector<std::string> kModels = {"single_wheelset"};
+const std::vector<std::string> kModels = {"single_wheelset", "locomotive"};
 
 void readSimulation(const ConfigNode& node, Scenario& sc) {
   SimulationSettings& sim = sc.simulation;
@@ -48,6 +48,21 @@ void readLocomotive(const ConfigNode& node, Scenario& sc) {
   sc.train.frontal_area_m2 = node.number("frontal_area_m2", NumberRule::above(0.0, 50.0, "m^2"));
 }
 
+void readLocomotiveModel(const ConfigNode& node, Scenario& sc) {
+  const std::string file = node.text("file");
+  const std::filesystem::path base = std::filesystem::path(node.fileName()).parent_path();
+  const std::string path = (base / file).lexically_normal().string();
+  if (!std::filesystem::exists(path)) node.fail("file", "names no file (looked for " + path + ")");
+  auto description = std::make_shared<LocomotiveDescription>(LocomotiveDescription::load(path));
+  sc.train.locomotive_mass_kg = description->totalMass_kg();
+  sc.train.locomotive_axles = LocomotiveDescription::kAxles;
+  sc.wheelset.wheel_radius_m = description->wheelRadius_m();
+  sc.wheelset.pitch_inertia_kg_m2 = description->bodies()[LocomotiveDescription::wheelsetBody(0)].inertia[1];
+  sc.train.frontal_area_m2 = node.number("frontal_area_m2", NumberRule::above(0.0, 50.0, "m^2"));
+  sc.contact = description->contact().patch;  // default patch; a `contact` section overrides it
+  sc.locomotive = std::move(description);
+}
+
 void readTrain(const ConfigNode& node, Scenario& sc) {
   sc.train.wagons = static_cast<int>(node.integer("wagons", 0, 500));
   sc.train.wagon_mass_kg = node.number("wagon_mass_kg", NumberRule::above(0.0, 1e6, "kg"));
@@ -55,6 +70,10 @@ void readTrain(const ConfigNode& node, Scenario& sc) {
   const std::string resistance = node.choice("resistance", {"modified_davis", "none"});
   sc.resistance = resistance == "none" ? ResistanceModel::None : ResistanceModel::ModifiedDavis;
   sc.grade = node.number("grade_permille", NumberRule::between(-100.0, 100.0, "per mille, uphill positive")) / 1000.0;
+  if (sc.locomotive) {
+    const std::string own = node.choice("locomotive_resistance", resistance, {"modified_davis", "none"});
+    sc.locomotive_resistance = own == "none" ? ResistanceModel::None : ResistanceModel::ModifiedDavis;
+  }
 }
 
 void readPowerPlant(const ConfigNode& node, Scenario& sc) {
@@ -196,10 +215,17 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   sc.model = root.choice("model", kModels);
   readSimulation(root.child("simulation"), sc);
   readMotion(root.child("motion"), sc);
-  readLocomotive(root.child("locomotive"), sc);
+  if (sc.model == "locomotive") {
+    if (root.has("locomotive"))
+      root.fail("locomotive", "is for model: single_wheelset; with model: locomotive the model file in "
+                              "locomotive_model.file gives the masses, wheels and inertias");
+    readLocomotiveModel(root.child("locomotive_model"), sc);
+  } else {
+    readLocomotive(root.child("locomotive"), sc);
+  }
   readTrain(root.child("train"), sc);
   readPowerPlant(root.child("power_plant"), sc);
-  readContact(root.child("contact"), sc);
+  if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);
   readControl(root.child("control"), sc);
   root.rejectUnknownKeys();

@@ -11,54 +11,13 @@
 #include "control/slip_estimator.h"
 #include "core/errors.h"
 #include "core/heun.h"
+#include "model/traction_channels.h"
 
 namespace locosim {
 namespace {
 
 enum StateIndex { kOmega = 0, kSpeed = 1, kPosition = 2 };
 using State = std::array<double, 3>;
-
-/// Offsets of every recorded signal in one output row.
-struct Channels {
-  int time, speed, position, resistance, tractive_effort, notch, effort_demand, power_limited, condition;
-  int omega, wheel_speed, creep, slip_velocity, creep_target, torque_ref, torque_command, torque;
-  int creep_force, normal_load, mu_est, mu_max, active, torque_reduction;
-
-  explicit Channels(ChannelLayout& l) {
-    time = l.add({"/time", 1, "s", "simulated time"});
-    speed = l.add({"/vehicle/speed", 1, "m/s", "ground speed of the locomotive (and train)"});
-    position = l.add({"/vehicle/position", 1, "m", "distance travelled along the track"});
-    resistance = l.add({"/vehicle/resistance", 1, "N",
-                        "whole-train resistance: modified-Davis propulsion resistance plus grade force"});
-    tractive_effort = l.add({"/vehicle/tractive_effort", 1, "N", "sum of all axles' creep forces at the rail"});
-    notch = l.add({"/power_plant/notch", 1, "1", "driver's notch 0…8"});
-    effort_demand = l.add({"/power_plant/effort_demand", 1, "N",
-                           "tractive effort demanded by the notch characteristic (6.4)/(6.5) and speed governor"});
-    power_limited = l.add({"/power_plant/power_limited", 1, "1",
-                           "1 where the power hyperbola (6.5), not the notch line, bounds the effort",
-                           ChannelType::UInt8});
-    condition = l.add({"/friction/condition", 1, "1",
-                       "index of the friction condition in force (names in /friction@condition_names)",
-                       ChannelType::Int32});
-    omega = l.add({"/axles/omega", 1, "rad/s", "wheelset angular speed"});
-    wheel_speed = l.add({"/axles/wheel_speed", 1, "m/s", "wheel circumferential speed ω·r"});
-    creep = l.add({"/axles/creep", 1, "1", "creep (ω·r − V)/max(|V|, floor) (6.13)"});
-    slip_velocity = l.add({"/axles/slip_velocity", 1, "m/s", "slip velocity ω·r − V (6.15)"});
-    creep_target = l.add({"/axles/creep_target", 1, "1", "slip controller's creep target s_opt"});
-    torque_ref = l.add({"/axles/torque_ref", 1, "N*m",
-                        "reference torque at the axle after the diesel-alternator lag, before control (6.6)"});
-    torque_command = l.add({"/axles/torque_command", 1, "N*m",
-                            "torque command after slip control and torque limiter, input of the motor lag"});
-    torque = l.add({"/axles/torque", 1, "N*m", "realised motor torque at the axle (6.7)"});
-    creep_force = l.add({"/axles/creep_force", 1, "N", "longitudinal creep force of the axle, both wheels (6.19)"});
-    normal_load = l.add({"/axles/normal_load", 1, "N", "axle normal load, both wheels (6.18)"});
-    mu_est = l.add({"/axles/mu_est", 1, "1", "traction coefficient creep_force/normal_load (6.26)"});
-    mu_max = l.add({"/axles/mu_max", 1, "1",
-                    "maximum traction coefficient possible at this load, speed and friction condition"});
-    active = l.add({"/control/active", 1, "1", "1 while the slip controller reduces torque", ChannelType::UInt8});
-    torque_reduction = l.add({"/control/torque_reduction", 1, "N*m", "controller output ΔT ≤ 0 (6.25)"});
-  }
-};
 
 std::string formatTime(double t) {
   std::ostringstream out;
@@ -86,7 +45,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   for (int i = 0; i < sc.friction.size(); ++i) friction[i] = sc.friction.get(i).parameters;
 
   ChannelLayout layout;
-  const Channels ch(layout);
+  const TractionChannels ch(layout, 1);
   sink.begin(layout);
   std::string names;
   for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;

@@ -19,6 +19,21 @@ TrainResistance::TrainResistance(const TrainComposition& train, ResistanceModel 
   grade_force_N_ = train.totalMass_kg() * kGravity * std::sin(std::atan(grade));
 }
 
+TrainResistance TrainResistance::locomotiveShare(const TrainComposition& train, ResistanceModel model) {
+  TrainComposition alone = train;
+  alone.wagons = 0;
+  return TrainResistance(alone, model, 0.0);
+}
+
+TrainResistance TrainResistance::wagonShare(const TrainComposition& train, ResistanceModel model) {
+  TrainResistance whole(train, model, 0.0);
+  const TrainResistance loco = locomotiveShare(train, model);
+  whole.constant_N_ -= loco.constant_N_;
+  whole.linear_N_per_kmh_ -= loco.linear_N_per_kmh_;
+  whole.square_N_per_kmh2_ -= loco.square_N_per_kmh2_;
+  return whole;
+}
+
 double TrainResistance::propulsion(double speed_m_s) const {
   if (model_ == ResistanceModel::None) return 0.0;
   const double speed = std::fabs(speed_m_s);

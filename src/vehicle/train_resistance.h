@@ -33,6 +33,13 @@ class TrainResistance {
   TrainResistance() = default;
   TrainResistance(const TrainComposition& train, ResistanceModel model, double grade);
 
+  /// The locomotive's own share of the whole train's Davis resistance (no grade force):
+  /// 6.4·m_l + 130·n_l + 0.14·m_l·v + 0.046·A·v².
+  static TrainResistance locomotiveShare(const TrainComposition& train, ResistanceModel model);
+  /// The wagons' share (no grade force): the whole train's minus the locomotive's, i.e.
+  /// 6.4·m_w + 130·n_w + 0.14·m_w·v + 0.0065·(N − 1)·A·v².
+  static TrainResistance wagonShare(const TrainComposition& train, ResistanceModel model);
+
   static constexpr double kStandstillBand_m_s = 0.01;
 
   /// Propulsion resistance R at speed v [N]; opposes motion, so odd in v, zero at rest.

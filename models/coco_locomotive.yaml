@@ -1,0 +1,65 @@
+# locosim — force elements of the Co-Co locomotive whose bodies are in coco_locomotive.urdf.
+# Frames: x forward (towards axle 1), y left, z up; heights are above rail level.
+# Every element names the URDF links it joins; an unknown link is an error. Values not given
+# by the source (SPEC §6) are typical of the class; the one-line reason is beside each.
+description: "Co-Co heavy-haul diesel-electric, 134 t, 2900 kW, 1.067 m wheels (SPEC §6)"
+urdf: coco_locomotive.urdf          # bodies, masses, inertias, joint frames (path relative to this file)
+
+wheels:
+  radius_m: 0.5335                  # 1.067 m (42 in) wheels, SPEC §6
+  contact_y_m: 0.75                 # wheel-rail contact points at ±0.75 m (standard gauge 1435 mm)
+
+contact:                            # wheel-rail vertical contact, per wheel
+  stiffness_N_per_m: 1.2e9          # linearised Hertz at Q ≈ 110 kN (SPEC §6)
+  damping_Ns_per_m: 3.2e5           # ≈ 10 % of critical for the unsprung mass on the contact spring
+  semi_axis_a_m: 0.0052             # default contact patch and material (SPEC §6); a scenario's
+  semi_axis_b_m: 0.0164             #   `contact` section overrides them
+  shear_modulus_Pa: 8.4e10
+  kalker_c11: 4.1
+
+primary_suspension:                 # axlebox springs between each wheelset and its bogie frame
+  vertical_stiffness_N_per_m: 1.2e6       # per axlebox (SPEC §6)
+  vertical_damping_Ns_per_m: 2.0e4        # per axlebox (SPEC §6)
+  longitudinal_stiffness_N_per_m: 1.5e7   # per axlebox: stiff axle guidance, typical 10–30 MN/m
+  longitudinal_damping_Ns_per_m: 2.0e4    # per axlebox: rubber guidance bushes
+  axlebox_y_m: 1.0                        # axleboxes at ±1.0 m
+  wheelsets:                              # wheelset link: its bogie link
+    wheelset_1: bogie_front
+    wheelset_2: bogie_front
+    wheelset_3: bogie_front
+    wheelset_4: bogie_rear
+    wheelset_5: bogie_rear
+    wheelset_6: bogie_rear
+
+secondary_suspension:               # flexicoil springs between carbody and each bogie frame
+  vertical_stiffness_N_per_m: 1.0e6       # per spring, 4 per bogie (SPEC §6)
+  vertical_damping_Ns_per_m: 1.5e4        # per spring: 30 kN·s/m per side (SPEC §6)
+  longitudinal_stiffness_N_per_m: 1.5e5   # per spring: flexicoil shear, typical 0.1–0.2 MN/m
+  spring_x_m: [1.0, -1.0]                 # spring positions along x relative to the bogie centre
+  spring_y_m: 1.0                         # springs at ±1.0 m
+  carbody_seat_z_m: 1.2                   # spring seat under the carbody underframe
+  bogie_seat_z_m: 0.9                     # spring seat on the bogie frame
+  carbody: carbody
+  bogies: [bogie_front, bogie_rear]
+
+traction_rods:                      # longitudinal links carbody – bogie at the traction centre
+  - {carbody: carbody, bogie: bogie_front, height_m: 0.5, stiffness_N_per_m: 2.0e7, damping_Ns_per_m: 1.0e5}
+  - {carbody: carbody, bogie: bogie_rear, height_m: 0.5, stiffness_N_per_m: 2.0e7, damping_Ns_per_m: 1.0e5}
+  # height 0.5 m (SPEC §6: lower means less inter-bogie transfer); 20 MN/m rubber-bushed rod
+
+motors:                             # nose-suspended traction motors: torque on the wheelset, reaction
+  gear_ratio: 5.3125                # through the axle bearings and the nose on the wheelset's bogie
+  nose:                             # nose position along x from the axle [m]: + ahead, − behind
+    wheelset_1: -0.95               # all six motors nose rearwards (the same orientation
+    wheelset_2: -0.95               #   in both bogies)
+    wheelset_3: -0.95
+    wheelset_4: -0.95
+    wheelset_5: -0.95
+    wheelset_6: -0.95
+
+coupler:                            # rear coupler joining the trailing train
+  body: carbody
+  x_m: -10.5                        # behind the rear bogie (≈ 21 m over couplers)
+  height_m: 0.875                   # AAR 34.5 in (SPEC §6)
+  stiffness_N_per_m: 2.0e7          # draft gear, typical 10–50 MN/m
+  damping_Ns_per_m: 2.0e5

@@ -1,0 +1,158 @@
+// locosim — locomotive force subsystem (see locomotive_forces.h).
+#include "model/locomotive_forces.h"
+
+#include <cmath>
+
+#include "control/slip_estimator.h"
+#include "core/units.h"
+
+namespace locosim {
+namespace {
+
+using SimTK::SpatialVec;
+using SimTK::Vec3;
+
+/// Adds force F (ground frame) acting at offset r from the body origin (ground frame).
+inline void addForce(SimTK::Vector_<SpatialVec>& forces, SimTK::MobilizedBodyIndex index, const Vec3& r, const Vec3& F) {
+  SpatialVec& f = forces[index];
+  f[0] += r % F;
+  f[1] += F;
+}
+
+}  // namespace
+
+LocomotiveForces::LocomotiveForces(const LocomotiveDescription& description, const LocomotiveForceSettings& settings,
+                                   std::vector<SimTK::MobilizedBody> bodies, SimTK::MobilizedBody train,
+                                   SimTK::GeneralForceSubsystem& subsystem)
+    : description_(description),
+      settings_(settings),
+      bodies_(std::move(bodies)),
+      train_(train),
+      subsystem_(subsystem),
+      radius_(description.wheelRadius_m()),
+      contact_y_(description.wheelContactY_m()) {
+  const auto& data = description.bodies();
+  auto station = [&](int body, const Point3& p) {
+    const Point3& o = data[body].origin;
+    return Vec3(p.x - o.x, p.y - o.y, p.z - o.z);  // body axes are parallel to the locomotive's at rest
+  };
+  for (const AxialSpringDamper& s : description.springs()) {
+    const int axis = s.axis == AxialSpringDamper::Axis::X ? 0 : 2;
+    const double rest = axis == 0 ? s.point_b.x - s.point_a.x : s.point_b.z - s.point_a.z;
+    springs_.push_back({s.body_a, s.body_b, station(s.body_a, s.point_a), station(s.body_b, s.point_b), axis, rest,
+                        s.stiffness_N_per_m, s.damping_Ns_per_m, s.preload_N});
+  }
+  coupler_station_ = station(LocomotiveDescription::kCarbody, description.coupler().point);
+  // Static wheel loads: the primary preloads plus the wheelset's own weight, split per wheel.
+  for (int i = 0; i < LocomotiveDescription::kAxles; ++i) {
+    double axle = data[LocomotiveDescription::wheelsetBody(i)].mass_kg * kGravity;
+    for (const AxialSpringDamper& s : description.springs())
+      if (s.body_b == LocomotiveDescription::wheelsetBody(i) && s.axis == AxialSpringDamper::Axis::Z) axle -= s.preload_N;
+    static_load_[2 * i] = static_load_[2 * i + 1] = axle / 2.0;
+  }
+}
+
+void LocomotiveForces::realizeTopology(SimTK::State& state) const {
+  const int size = LocomotiveDescription::kAxles + kControllerStateSize;
+  drive_state_ = subsystem_.allocateDiscreteVariable(state, SimTK::Stage::Dynamics,
+                                                     new SimTK::Value<SimTK::Vector>(SimTK::Vector(size, 0.0)));
+}
+
+void LocomotiveForces::storeDriveState(SimTK::State& state, const std::array<double, LocomotiveDescription::kAxles>& torque,
+                                       const std::array<double, kControllerStateSize>& controller_state) const {
+  SimTK::Vector& stored = SimTK::Value<SimTK::Vector>::updDowncast(subsystem_.updDiscreteVariable(state, drive_state_)).upd();
+  for (int i = 0; i < LocomotiveDescription::kAxles; ++i) stored[i] = torque[i];
+  for (int i = 0; i < kControllerStateSize; ++i) stored[LocomotiveDescription::kAxles + i] = controller_state[i];
+}
+
+void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& forces,
+                                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
+  const int n = static_cast<int>(bodies_.size());
+  // Body poses and velocities, once.
+  std::array<SimTK::Transform, 9> X;
+  std::array<Vec3, 9> w, v;
+  for (int i = 0; i < n; ++i) {
+    X[i] = bodies_[i].getBodyTransform(state);
+    w[i] = bodies_[i].getBodyAngularVelocity(state);
+    v[i] = bodies_[i].getBodyOriginVelocity(state);
+  }
+  // Axial spring–dampers.
+  for (const Spring& s : springs_) {
+    const Vec3 ra = X[s.a].R() * s.station_a, rb = X[s.b].R() * s.station_b;
+    const Vec3 pa = X[s.a].p() + ra, pb = X[s.b].p() + rb;
+    const Vec3 va = v[s.a] + w[s.a] % ra, vb = v[s.b] + w[s.b] % rb;
+    const double stretch = (pb[s.axis] - pa[s.axis]) - s.rest;
+    const double f = s.preload - s.k * stretch - s.c * (vb[s.axis] - va[s.axis]);
+    Vec3 F(0);
+    F[s.axis] = f;
+    addForce(forces, bodies_[s.b].getMobilizedBodyIndex(), rb, F);
+    addForce(forces, bodies_[s.a].getMobilizedBodyIndex(), ra, -F);
+  }
+  // Wheel–rail contact and creep forces, motors.
+  const double t = state.getTime();
+  const SimTK::Vector& torque =
+      SimTK::Value<SimTK::Vector>::downcast(subsystem_.getDiscreteVariable(state, drive_state_)).get();
+  const WheelRailContactData& contact = description_.contact();
+  for (int axle = 0; axle < LocomotiveDescription::kAxles; ++axle) {
+    const int body = LocomotiveDescription::wheelsetBody(axle);
+    const SimTK::MobilizedBodyIndex index = bodies_[body].getMobilizedBodyIndex();
+    const double spin = w[body][1];
+    for (int side = 0; side < 2; ++side) {
+      const int wheel = 2 * axle + side;
+      const Vec3 r = X[body].R() * Vec3(0, side == 0 ? contact_y_ : -contact_y_, 0);  // on the axle axis
+      const Vec3 centre = X[body].p() + r;
+      const Vec3 velocity = v[body] + w[body] % r;
+      // Compliant vertical contact: the equilibrium geometry carries the static load.
+      const double compression = static_load_[wheel] / contact.stiffness_N_per_m + (radius_ - centre[2]);
+      const double Q = compression > 0.0
+                           ? std::max(0.0, contact.stiffness_N_per_m * compression - contact.damping_Ns_per_m * velocity[2])
+                           : 0.0;
+      const double ground_speed = velocity[0];
+      const double wheel_speed = spin * radius_;
+      const double slip_velocity = wheel_speed - ground_speed;
+      const double creep = estimateCreep(wheel_speed, ground_speed, settings_.creep_speed_floor_m_s);
+      const int condition = settings_.friction_schedule.conditionAt(t, centre[0]);
+      const PolachFriction& friction = settings_.friction[condition];
+      const double F = polachCreepForce(Q, creep, slip_velocity, settings_.patch, friction);
+      // Local creep slope for the step-size guard (one extra evaluation per wheel).
+      const double ds = 1e-4 + 1e-3 * std::fabs(creep);
+      const double F2 = polachCreepForce(Q, creep + ds, slip_velocity + ds * std::max(std::fabs(ground_speed),
+                                                                                       settings_.creep_speed_floor_m_s),
+                                         settings_.patch, friction);
+      wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, std::fabs(F2 - F) / ds, condition};
+      // Force at the contact point below the wheel centre = force at the centre + moment.
+      addForce(forces, index, r, Vec3(F, 0, Q));
+      forces[index][0] += Vec3(0, -radius_ * F, 0);
+    }
+    // Motor torque on the wheelset; reaction through the nose (or the frame) on the bogie.
+    const double T = torque[axle];
+    forces[index][0] += Vec3(0, T, 0);
+    const int bogie = LocomotiveDescription::bogieBody(description_.bogieOfAxle(axle));
+    const SimTK::MobilizedBodyIndex bogie_index = bodies_[bogie].getMobilizedBodyIndex();
+    const double nose = description_.motors()[axle].nose_x_m;
+    if (nose != 0.0) {
+      const double F_nose = T / nose;
+      addForce(forces, index, Vec3(0), Vec3(0, 0, -F_nose));
+      const Vec3 nose_point = X[body].p() + X[bogie].R() * Vec3(nose, 0, 0);
+      addForce(forces, bogie_index, nose_point - X[bogie].p(), Vec3(0, 0, F_nose));
+    } else {
+      forces[bogie_index][0] += Vec3(0, -T, 0);
+    }
+  }
+  // Coupler at its height to the trailing train (tension positive).
+  const int carbody = LocomotiveDescription::kCarbody;
+  const Vec3 rc = X[carbody].R() * coupler_station_;
+  const double gap = (X[carbody].p()[0] + rc[0]) - train_.getBodyOriginLocation(state)[0];
+  const double gap_rate = (v[carbody] + w[carbody] % rc)[0] - train_.getBodyOriginVelocity(state)[0];
+  const CouplerData& coupler = description_.coupler();
+  coupler_force_ = coupler.stiffness_N_per_m * gap + coupler.damping_Ns_per_m * gap_rate;
+  addForce(forces, bodies_[carbody].getMobilizedBodyIndex(), rc, Vec3(-coupler_force_, 0, 0));
+  forces[train_.getMobilizedBodyIndex()][1] += Vec3(coupler_force_, 0, 0);
+  // Running resistances: the locomotive's at rail level under the carbody centre.
+  locomotive_resistance_ = settings_.locomotive_resistance.propulsion(v[carbody][0]);
+  addForce(forces, bodies_[carbody].getMobilizedBodyIndex(), X[carbody].R() * Vec3(0), Vec3(-locomotive_resistance_, 0, 0));
+  train_resistance_ = settings_.train_resistance.propulsion(train_.getBodyOriginVelocity(state)[0]);
+  forces[train_.getMobilizedBodyIndex()][1] += Vec3(-train_resistance_, 0, 0);
+}
+
+}  // namespace locosim

@@ -1,0 +1,95 @@
+// locosim — the force subsystem of the Co-Co locomotive (a Simbody custom force).
+// Owns, for one realisation of the multibody state: the axial spring–dampers (primary and
+// secondary suspension, traction rods), the compliant vertical wheel–rail contact and the
+// Polach creep force of each of the 12 wheels from its own live normal load, creep and
+// friction condition, the motor torques with their nose-suspension reactions on the bogies,
+// the coupler to the trailing train, and the running resistances. It records the per-wheel
+// contact results of the last realisation for the run loop to read.
+// Frame: x forward, y left, z up (Simbody Ground). Wheelset spin ω_y > 0 rolls forward.
+#pragma once
+
+#include <Simbody.h>
+
+#include <array>
+#include <vector>
+
+#include "contact/friction_schedule.h"
+#include "contact/polach.h"
+#include "model/locomotive_description.h"
+#include "vehicle/train_resistance.h"
+
+namespace locosim {
+
+/// Contact state of one wheel, from the last realisation.
+struct WheelContact {
+  double normal_load_N = 0.0;
+  double creep = 0.0;
+  double slip_velocity_m_s = 0.0;
+  double creep_force_N = 0.0;
+  double ground_speed_m_s = 0.0;
+  double creep_slope_N = 0.0;   ///< |dF/ds| at the current creep (for the step-size guard) [N]
+  int condition = 0;
+};
+
+struct LocomotiveForceSettings {
+  ContactPatch patch;
+  std::vector<PolachFriction> friction;   ///< by condition index
+  FrictionSchedule friction_schedule;
+  double creep_speed_floor_m_s = 0.5;
+  TrainResistance locomotive_resistance;  ///< on the carbody, at rail level
+  TrainResistance train_resistance;       ///< on the trailing-train body
+};
+
+class LocomotiveForces : public SimTK::Force::Custom::Implementation {
+ public:
+  static constexpr int kWheels = 12;
+
+  /// `bodies`: the mobilised bodies in LocomotiveDescription order; `train`: the trailing
+  /// train body (a slider along x whose origin is the train's coupler face).
+  LocomotiveForces(const LocomotiveDescription& description, const LocomotiveForceSettings& settings,
+                   std::vector<SimTK::MobilizedBody> bodies, SimTK::MobilizedBody train,
+                   SimTK::GeneralForceSubsystem& subsystem);
+
+  /// The drive state lives in the State (a discrete variable allocated in realizeTopology),
+  /// so a saved State reproduces the forces and the controllers: the motor torques applied at
+  /// the axles [N·m] (entries 0…5, which calcForce uses), then the sampled controller and
+  /// power-plant state `controller_state` (alternator output, motor lag outputs, PI integrals).
+  static constexpr int kControllerStateSize = 1 + 2 * LocomotiveDescription::kAxles;
+  void storeDriveState(SimTK::State& state, const std::array<double, LocomotiveDescription::kAxles>& torque,
+                       const std::array<double, kControllerStateSize>& controller_state) const;
+  void realizeTopology(SimTK::State& state) const override;
+
+  void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+  // Results of the last realisation.
+  const std::array<WheelContact, kWheels>& wheels() const { return wheels_; }
+  double couplerForce_N() const { return coupler_force_; }          ///< tension positive
+  double locomotiveResistance_N() const { return locomotive_resistance_; }
+  double trainResistance_N() const { return train_resistance_; }
+  /// Static normal load of each wheel at the equilibrium geometry [N].
+  const std::array<double, kWheels>& staticWheelLoads() const { return static_load_; }
+
+ private:
+  struct Spring {
+    int a, b;                 // body indices
+    SimTK::Vec3 station_a, station_b;
+    int axis;                 // 0 = x, 2 = z
+    double rest, k, c, preload;
+  };
+  const LocomotiveDescription& description_;
+  LocomotiveForceSettings settings_;
+  std::vector<SimTK::MobilizedBody> bodies_;
+  SimTK::MobilizedBody train_;
+  std::vector<Spring> springs_;
+  SimTK::Vec3 coupler_station_;
+  SimTK::GeneralForceSubsystem& subsystem_;
+  mutable SimTK::DiscreteVariableIndex drive_state_;
+  std::array<double, kWheels> static_load_{};
+  double radius_, contact_y_;
+  mutable std::array<WheelContact, kWheels> wheels_{};
+  mutable double coupler_force_ = 0.0, locomotive_resistance_ = 0.0, train_resistance_ = 0.0;
+};
+
+}  // namespace locosim

@@ -1,0 +1,333 @@
+// locosim — the full Co-Co locomotive model (see locomotive_model.h).
+#include "model/locomotive_model.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "contact/adhesion_limit.h"
+#include "control/slip_estimator.h"
+#include "core/errors.h"
+#include "core/units.h"
+#include "model/locomotive_forces.h"
+#include "model/traction_channels.h"
+
+namespace locosim {
+namespace {
+
+using SimTK::Vec3;
+constexpr int kAxles = LocomotiveDescription::kAxles;
+constexpr int kWheels = LocomotiveForces::kWheels;
+
+std::string number(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+/// The channels only the full model has.
+struct LocomotiveChannels {
+  int wheel_load, wheel_force, coupler, substeps;
+  std::array<int, 3> body_x{}, body_z{}, body_pitch{};
+
+  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d) {
+    wheel_load = l.add({"/wheels/normal_load", kWheels, "N",
+                        "normal load of each wheel: axle 1 left, axle 1 right, axle 2 left, …"});
+    wheel_force = l.add({"/wheels/creep_force", kWheels, "N", "longitudinal creep force of each wheel, same order"});
+    coupler = l.add({"/coupler/force", 1, "N", "coupler force to the trailing train, tension positive"});
+    substeps = l.add({"/numerics/substeps", 1, "1", "integration sub-steps taken in this step (low-speed guard)",
+                      ChannelType::Int32});
+    for (int b = 0; b < 3; ++b) {
+      const std::string base = "/bodies/" + d.bodies()[b].link;
+      body_x[b] = l.add({base + "/x", 1, "m", "body frame origin, longitudinal position"});
+      body_z[b] = l.add({base + "/z", 1, "m", "body frame origin, height above rail"});
+      body_pitch[b] = l.add({base + "/pitch", 1, "rad", "rotation about +y (nose down positive)"});
+    }
+  }
+};
+
+SimTK::MassProperties massProperties(const RigidBodyData& body) {
+  const Vec3 com(body.centre_of_mass.x, body.centre_of_mass.y, body.centre_of_mass.z);
+  const auto& I = body.inertia;
+  const SimTK::Inertia about_com(I[0], I[1], I[2], I[3], I[4], I[5]);
+  return SimTK::MassProperties(body.mass_kg, com, about_com.shiftFromMassCenter(com, body.mass_kg));
+}
+
+}  // namespace
+
+RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) {
+  const Scenario& sc = scenario_;
+  const LocomotiveDescription& d = *sc.locomotive;
+  const SimulationSettings& sim = sc.simulation;
+  const double h = sim.step_s;
+  const long long steps = std::llround(sim.duration_s / h);
+  const double r = d.wheelRadius_m();
+  const bool constant_speed = sc.motion == MotionMode::ConstantSpeed;
+  const double V0 = sc.initial_speed_m_s;
+
+  // ---- the multibody system --------------------------------------------------------------
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const double slope = std::atan(sc.grade);
+  SimTK::Force::UniformGravity gravity(forces, matter, Vec3(-kGravity * std::sin(slope), 0, -kGravity * std::cos(slope)));
+  // Planar mobilizer in the x–z plane: F and M frames turned +90° about x, so the mobilizer's
+  // (x, y, θz) become ground (x, z, −θy).
+  const SimTK::Transform plane(SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis));
+  std::vector<SimTK::MobilizedBody> bodies;
+  for (const RigidBodyData& body : d.bodies()) {
+    SimTK::MobilizedBody::Planar mobod(matter.Ground(), plane, SimTK::Body::Rigid(massProperties(body)), plane);
+    mobod.setDefaultTranslation(SimTK::Vec2(body.origin.x, body.origin.z));
+    bodies.push_back(mobod);
+  }
+  const double wagons_mass = sc.train.wagons * sc.train.wagon_mass_kg;
+  SimTK::MobilizedBody::Slider train(matter.Ground(), SimTK::Transform(Vec3(0, 0, d.coupler().point.z)),
+                                     SimTK::Body::Rigid(SimTK::MassProperties(std::max(wagons_mass, 1000.0), Vec3(0),
+                                                                              SimTK::UnitInertia(1.0))),
+                                     SimTK::Transform());
+  train.setDefaultQ(d.coupler().point.x);
+
+  LocomotiveForceSettings settings;
+  settings.patch = sc.contact;
+  for (int i = 0; i < sc.friction.size(); ++i) settings.friction.push_back(sc.friction.get(i).parameters);
+  settings.friction_schedule = sc.friction_schedule;
+  settings.creep_speed_floor_m_s = sim.creep_speed_floor_m_s;
+  settings.locomotive_resistance = TrainResistance::locomotiveShare(sc.train, sc.locomotive_resistance);
+  settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
+  auto* contact = new LocomotiveForces(d, settings, bodies, train, forces);
+  SimTK::Force::Custom force_element(forces, contact);
+
+  SimTK::State state = system.realizeTopology();
+  system.realizeModel(state);
+  for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
+    bodies[i].setOneU(state, 1, V0);
+    if (i >= LocomotiveDescription::wheelsetBody(0)) bodies[i].setOneU(state, 0, -V0 / r);  // rolling: ω_y = V/r
+  }
+  train.setOneU(state, 0, V0);
+  const double train_x0 = d.coupler().point.x;
+
+  // ---- output channels ------------------------------------------------------------------
+  ChannelLayout layout;
+  const TractionChannels ch(layout, kAxles);
+  const LocomotiveChannels lc(layout, d);
+  sink.begin(layout);
+  std::string names;
+  for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;
+  sink.setAttribute("/friction", "condition_names", names);
+  sink.setAttribute("/model", "axle_x", d.axleX_m(), "m");
+  sink.setAttribute("/model", "coupler_height", {d.coupler().point.z}, "m");
+  sink.setAttribute("/model", "mass", {d.totalMass_kg()}, "kg");
+  sink.setAttribute("/model", "file", d.path());
+  sink.setAttribute("/model", "text", d.text());
+  std::vector<double> row(layout.rowSize(), 0.0);
+
+  // ---- power plant and one slip controller per axle -------------------------------------
+  PowerPlant plant(sc.power_plant, kAxles, kAxles, r, h);
+  std::array<PiSlipController, kAxles> controllers;
+  std::array<CreepTarget, kAxles> targets;
+  std::array<AdhesionOptimumCache, kAxles> optimum;
+  for (int i = 0; i < kAxles; ++i) {
+    controllers[i] = PiSlipController(sc.control.gains, sim.controlPeriod_s());
+    targets[i] = sc.control.creep_target;
+    optimum[i] = AdhesionOptimumCache(0.05, 500.0);
+  }
+  const RigidBodyData& wheelset = d.bodies()[LocomotiveDescription::wheelsetBody(0)];
+  const double mobility = r * r / wheelset.inertia[1] + 1.0 / wheelset.mass_kg;  // creep-mode inverse mass
+
+  double notch = 0.0, effort_demand = 0.0;
+  bool power_limited = false;
+  std::array<double, kAxles> creep_target{}, command{}, reduction{}, torque_start{}, torque_end{}, applied{};
+  std::array<double, kAxles> reference_start{};
+  std::array<double, LocomotiveForces::kControllerStateSize> controller_state{};  // mirrored into the State
+
+  const int n_q = state.getNQ(), n_u = state.getNU();
+  SimTK::Vector q0(n_q), u0(n_u), qdot0(n_q), udot0(n_u);
+  const int train_q = train.getFirstQIndex(state), train_u = train.getFirstUIndex(state);
+
+  // One evaluation of the equations of motion at (t, q, u) with the given motor torques.
+  auto evaluate = [&](double t, const SimTK::Vector& q, const SimTK::Vector& u, SimTK::Vector& qdot, SimTK::Vector& udot) {
+    state.setTime(t);
+    state.updQ() = q;
+    state.updU() = u;
+    if (constant_speed) {  // the trailing train is held at the scenario speed
+      state.updQ()[train_q] = train_x0 + V0 * t;
+      state.updU()[train_u] = V0;
+    }
+    contact->storeDriveState(state, applied, controller_state);
+    system.realize(state, SimTK::Stage::Acceleration);
+    qdot = state.getQDot();
+    udot = state.getUDot();
+    if (constant_speed) { qdot[train_q] = V0; udot[train_u] = 0.0; }
+  };
+
+  auto carbodySpeed = [&]() { return bodies[LocomotiveDescription::kCarbody].getBodyOriginVelocity(state)[0]; };
+  auto axleSpin = [&](int axle) { return bodies[LocomotiveDescription::wheelsetBody(axle)].getBodyAngularVelocity(state)[1]; };
+
+  auto checkState = [&](double t) {
+    for (int i = 0; i < n_q; ++i)
+      if (!std::isfinite(state.getQ()[i])) throw SimulationError("numerical blow-up at t = " + number(t) + " s: generalized coordinate " + std::to_string(i) + " is not finite");
+    for (int i = 0; i < n_u; ++i)
+      if (!std::isfinite(state.getU()[i])) throw SimulationError("numerical blow-up at t = " + number(t) + " s: generalized speed " + std::to_string(i) + " is not finite");
+  };
+  auto checkContact = [&](double t) {
+    const auto& wheels = contact->wheels();
+    for (int w = 0; w < kWheels; ++w) {
+      const std::string name = "axle " + std::to_string(w / 2 + 1) + (w % 2 ? " right" : " left") + " wheel";
+      if (!std::isfinite(wheels[w].creep_force_N) || !std::isfinite(wheels[w].normal_load_N))
+        throw SimulationError("numerical blow-up at t = " + number(t) + " s: " + name + " creep force or load is not finite");
+      if (std::fabs(wheels[w].creep) > sim.max_creep)
+        throw SimulationError("runaway wheel spin at t = " + number(t) + " s: " + name + " creep = " + number(wheels[w].creep) +
+                              " exceeds simulation.max_creep = " + number(sim.max_creep));
+    }
+  };
+
+  int substeps = 1;
+  auto captureControllerState = [&]() {
+    controller_state[0] = plant.referenceTorque();
+    for (int a = 0; a < kAxles; ++a) {
+      controller_state[1 + a] = plant.wheelTorque(a);
+      controller_state[1 + kAxles + a] = controllers[a].integral();
+    }
+  };
+  auto record = [&](double t) {
+    const auto& wheels = contact->wheels();
+    const double V = carbodySpeed();
+    row[ch.time] = t;
+    row[ch.speed] = V;
+    row[ch.position] = bodies[0].getBodyOriginLocation(state)[0] - d.bodies()[0].origin.x;
+    row[ch.resistance] = contact->locomotiveResistance_N() + contact->trainResistance_N() +
+                         (d.totalMass_kg() + wagons_mass) * kGravity * std::sin(slope);
+    double total = 0.0;
+    for (int a = 0; a < kAxles; ++a) {
+      const WheelContact& left = wheels[2 * a];
+      const WheelContact& right = wheels[2 * a + 1];
+      const double load = left.normal_load_N + right.normal_load_N;
+      const double force = left.creep_force_N + right.creep_force_N;
+      total += force;
+      const double omega = axleSpin(a);
+      row[ch.omega + a] = omega;
+      row[ch.wheel_speed + a] = omega * r;
+      row[ch.creep + a] = 0.5 * (left.creep + right.creep);
+      row[ch.slip_velocity + a] = 0.5 * (left.slip_velocity_m_s + right.slip_velocity_m_s);
+      row[ch.creep_target + a] = creep_target[a];
+      row[ch.torque_ref + a] = reference_start[a];
+      row[ch.torque_command + a] = command[a];
+      row[ch.torque + a] = torque_start[a];
+      row[ch.creep_force + a] = force;
+      row[ch.normal_load + a] = load;
+      row[ch.mu_est + a] = load > 0.0 ? force / load : 0.0;
+      row[ch.mu_max + a] = optimum[a].get(0.5 * load, left.ground_speed_m_s, left.condition, sc.contact,
+                                          settings.friction[left.condition]).coefficient;
+      row[ch.active + a] = controllers[a].active() ? 1.0 : 0.0;
+      row[ch.torque_reduction + a] = reduction[a];
+    }
+    row[ch.tractive_effort] = total;
+    row[ch.notch] = notch;
+    row[ch.effort_demand] = effort_demand;
+    row[ch.power_limited] = power_limited ? 1.0 : 0.0;
+    row[ch.condition] = wheels[0].condition;
+    for (int w = 0; w < kWheels; ++w) {
+      row[lc.wheel_load + w] = wheels[w].normal_load_N;
+      row[lc.wheel_force + w] = wheels[w].creep_force_N;
+    }
+    row[lc.coupler] = contact->couplerForce_N();
+    row[lc.substeps] = substeps;
+    for (int b = 0; b < 3; ++b) {
+      const Vec3& p = bodies[b].getBodyOriginLocation(state);
+      row[lc.body_x[b]] = p[0];
+      row[lc.body_z[b]] = p[2];
+      row[lc.body_pitch[b]] = -bodies[b].getOneQ(state, 0);
+    }
+    sink.appendRow(row.data());
+  };
+
+  // Steps whose creep dynamics are too stiff for one explicit step are split (cf. the
+  // single-wheelset model): λ = Σ_wheels |dF/ds|·(r²/J + 1/m)/max(|V|, floor) per axle.
+  constexpr double kMaxStepTimesRate = 1.5;
+  constexpr int kMaxSubsteps = 100;
+  auto substepsNeeded = [&](double t) {
+    const auto& wheels = contact->wheels();
+    double worst = 0.0;
+    for (int a = 0; a < kAxles; ++a) {
+      const double V = std::max(std::fabs(wheels[2 * a].ground_speed_m_s), sim.creep_speed_floor_m_s);
+      worst = std::max(worst, (wheels[2 * a].creep_slope_N + wheels[2 * a + 1].creep_slope_N) * mobility / V);
+    }
+    const double needed = std::ceil(h * worst / kMaxStepTimesRate);
+    if (!(needed <= kMaxSubsteps))
+      throw SimulationError("contact too stiff for the step at t = " + number(t) + " s: creep dynamics " + number(worst) +
+                            " 1/s would need " + number(needed) + " sub-steps of simulation.step_s = " + number(h) + " s");
+    return std::max(1, static_cast<int>(needed));
+  };
+
+  const long long progress_every = std::max<long long>(1, steps / 200);
+  SimTK::Vector q_pred(n_q), u_pred(n_u), qdot1(n_q), udot1(n_u);
+  auto heun = [&](double t, double hs, const std::array<double, kAxles>& Ta, const std::array<double, kAxles>& Tb,
+                  bool first_already_evaluated) {
+    q0 = state.getQ();
+    u0 = state.getU();
+    if (!first_already_evaluated) {
+      applied = Ta;
+      evaluate(t, q0, u0, qdot0, udot0);
+    }
+    q_pred = q0 + hs * qdot0;
+    u_pred = u0 + hs * udot0;
+    applied = Tb;
+    evaluate(t + hs, q_pred, u_pred, qdot1, udot1);
+    state.updQ() = q0 + (0.5 * hs) * (qdot0 + qdot1);
+    state.updU() = u0 + (0.5 * hs) * (udot0 + udot1);
+    state.setTime(t + hs);
+  };
+
+  for (long long n = 0; n <= steps; ++n) {
+    const double t = n * h;
+    checkState(t);
+    // Evaluate at the start of the step with the torques applied there: the row's signals.
+    for (int a = 0; a < kAxles; ++a) torque_start[a] = plant.wheelTorque(a);
+    applied = torque_start;
+    q0 = state.getQ();
+    u0 = state.getU();
+    evaluate(t, q0, u0, qdot0, udot0);
+    if (n % sim.control_every_steps == 0 || n == steps) {
+      const double V = carbodySpeed();  // ground speed from the radar, taken as exact
+      notch = sc.notch.notchAt(t);
+      effort_demand = plant.demandedEffort(notch, V);
+      power_limited = sc.power_plant.curve.powerLimited(notch, V);
+      for (int a = 0; a < kAxles; ++a) {
+        creep_target[a] = targets[a].at(V, contact->wheels()[2 * a].condition);
+        const double estimate = estimateCreep(axleSpin(a) * r, V, sim.creep_speed_floor_m_s);
+        reduction[a] = sc.control.enabled ? controllers[a].update(creep_target[a], estimate, plant.referenceTorque()) : 0.0;
+        command[a] = plant.limitTorque(plant.referenceTorque() + reduction[a]);
+      }
+    }
+    for (int a = 0; a < kAxles; ++a) reference_start[a] = plant.referenceTorque();
+    captureControllerState();
+    checkContact(t);
+    record(t);
+    if (n == steps) break;
+    // Advance: lags exactly over the step, mechanics by Heun (sub-stepped if needed).
+    plant.advance(effort_demand, command.data());
+    for (int a = 0; a < kAxles; ++a) torque_end[a] = plant.wheelTorque(a);
+    substeps = substepsNeeded(t);
+    const double hs = h / substeps;
+    std::array<double, kAxles> Ta = torque_start, Tb{};
+    for (int j = 0; j < substeps; ++j) {
+      for (int a = 0; a < kAxles; ++a) Tb[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
+      heun(t + j * hs, hs, Ta, Tb, j == 0);
+      Ta = Tb;
+    }
+    if (n % progress_every == 0) {
+      if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))
+        throw RunCancelled("run cancelled at t = " + number(t) + " s");
+      if (monitor.progress) monitor.progress(static_cast<double>(n) / steps);
+    }
+  }
+  if (monitor.progress) monitor.progress(1.0);
+  return RunStatistics{steps * h, steps};
+}
+
+}  // namespace locosim

@@ -1,0 +1,192 @@
+// Tests of the full Co-Co model against independent checks: static wheel loads against the
+// weight, the whole-vehicle moment balance about rail level under full power, the reference
+// study Case 1 per axle and against six single wheelsets, step-size convergence and blow-up
+// detection. Measured figures are printed for the record.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "io/scenario_loader.h"
+#include "support/scenario_runs.h"
+
+namespace locosim {
+namespace {
+
+using test::kConfigs;
+using test::runInMemory;
+
+std::vector<double> rowOf(const MemoryResults& r, const std::string& path, std::size_t row, int columns) {
+  std::vector<double> out;
+  for (int c = 0; c < columns; ++c) out.push_back(r.series(path, c)[row]);
+  return out;
+}
+
+TEST(LocomotiveModel, StaticWheelLoadsCarryTheWeightEqually) {
+  Scenario sc = loadScenario(kConfigs + "weight_transfer.yaml");
+  sc.notch = NotchSchedule({{0.0, 0.0}});  // no traction: the locomotive rolls at rest load
+  sc.simulation.duration_s = 1.0;
+  const MemoryResults r = runInMemory(sc);
+  const double weight = sc.locomotive->totalMass_kg() * 9.81;
+  for (std::size_t row : {std::size_t(0), r.rows() - 1}) {
+    const std::vector<double> loads = rowOf(r, "/wheels/normal_load", row, 12);
+    const double sum = std::accumulate(loads.begin(), loads.end(), 0.0);
+    const auto [lo, hi] = std::minmax_element(loads.begin(), loads.end());
+    std::printf("[static] row %zu: sum of 12 wheel loads %.1f N vs weight %.1f N (%.4f %%), spread %.4f %%\n", row, sum,
+                weight, 100.0 * (sum / weight - 1.0), 100.0 * (*hi - *lo) / *lo);
+    EXPECT_NEAR(sum, weight, 1e-3 * weight);
+    EXPECT_LE((*hi - *lo) / *lo, 0.005);
+  }
+}
+
+struct SteadyLoads {
+  std::vector<double> delta;  // axle load change from rest [N], axle 1 first
+  double coupler = 0.0;
+  std::vector<double> x;
+  double height = 0.0;
+};
+
+SteadyLoads steadyWeightTransfer(double step_s, double duration_s) {
+  Scenario sc = loadScenario(kConfigs + "weight_transfer.yaml");
+  sc.simulation.duration_s = duration_s;
+  sc.simulation.step_s = step_s;
+  sc.simulation.control_every_steps = static_cast<int>(std::lround(1e-3 / step_s));
+  const MemoryResults r = runInMemory(sc);
+  SteadyLoads s;
+  const std::vector<double> rest = rowOf(r, "/axles/normal_load", 0, 6);
+  const std::vector<double> end = rowOf(r, "/axles/normal_load", r.rows() - 1, 6);
+  for (int a = 0; a < 6; ++a) s.delta.push_back(end[a] - rest[a]);
+  s.coupler = r.series("/coupler/force").back();
+  s.x = r.numericAttribute("/model", "axle_x");
+  s.height = r.numericAttribute("/model", "coupler_height")[0];
+  return s;
+}
+
+TEST(LocomotiveModel, WeightTransferSatisfiesTheMomentBalanceAboutRailLevel) {
+  const SteadyLoads s = steadyWeightTransfer(1e-3, 30.0);
+  double moment = 0.0;
+  for (int a = 0; a < 6; ++a) moment += s.x[a] * s.delta[a];
+  const double expected = -s.coupler * s.height;
+  std::printf("[weight transfer] coupler %.1f kN; ΔN = %.2f %.2f %.2f | %.2f %.2f %.2f kN; Σx·ΔN = %.2f kN·m vs "
+              "−F·h = %.2f kN·m (%.2f %%)\n", s.coupler / 1e3, s.delta[0] / 1e3, s.delta[1] / 1e3, s.delta[2] / 1e3,
+              s.delta[3] / 1e3, s.delta[4] / 1e3, s.delta[5] / 1e3, moment / 1e3, expected / 1e3,
+              100.0 * (moment / expected - 1.0));
+  EXPECT_NEAR(s.coupler, 2.9e6 / (40.0 / 3.6), 0.01 * s.coupler) << "power-limited effort through the coupler";
+  EXPECT_NEAR(moment, expected, 0.02 * std::fabs(expected));
+  const auto lightest = std::min_element(s.delta.begin(), s.delta.end()) - s.delta.begin();
+  EXPECT_EQ(lightest, 0) << "axle 1 must be the lightest";
+  // Within each bogie the leading axle unloads and the trailing one loads (bogie pitch from
+  // the traction rods), and the front bogie as a whole unloads (coupler above the rods).
+  for (int b = 0; b < 2; ++b) {
+    EXPECT_LT(s.delta[3 * b], s.delta[3 * b + 1]);
+    EXPECT_LT(s.delta[3 * b + 1], s.delta[3 * b + 2]);
+  }
+  EXPECT_LT(s.delta[0] + s.delta[1] + s.delta[2], 0.0);
+}
+
+TEST(LocomotiveModel, HalvingTheStepChangesSteadyAxleLoadsLittle) {
+  const SteadyLoads coarse = steadyWeightTransfer(1e-3, 8.0), fine = steadyWeightTransfer(0.5e-3, 8.0);
+  const double rest = 134000.0 * 9.81 / 6.0;
+  double worst = 0.0;
+  for (int a = 0; a < 6; ++a) worst = std::max(worst, std::fabs(coarse.delta[a] - fine.delta[a]) / (rest + fine.delta[a]));
+  std::printf("[step halving] largest steady axle-load change: %.2e %%\n", 100.0 * worst);
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(LocomotiveModel, Case1TracksTargetsOnAdhesionLimitedAxlesAndMatchesSixSingleWheelsets) {
+  const Scenario full = loadScenario(kConfigs + "case1_locomotive.yaml");
+  const Scenario single = loadScenario(kConfigs + "case1_constant_speed.yaml");
+  const MemoryResults r = runInMemory(full), s = runInMemory(single);
+  const auto t = r.series("/time");
+  struct Window { double from, to; const char* condition; };
+  const Window windows[] = {{0.0, 6.0, "dry"}, {6.0, 8.0, "wet"}, {8.0, 10.0 + 1e-9, "dry"}};
+  for (int a = 0; a < 6; ++a) {
+    const auto creep = r.series("/axles/creep", a), target = r.series("/axles/creep_target", a);
+    const auto mu = r.series("/axles/mu_est", a), mu_max = r.series("/axles/mu_max", a);
+    const auto active = r.series("/control/active", a), load = r.series("/axles/normal_load", a);
+    for (const Window& w : windows) {
+      double acts = -1.0;
+      bool active_at_end = false;
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        if (t[i] < w.from || t[i] >= w.to) continue;
+        if (acts < 0.0 && active[i] > 0.5) acts = t[i];
+        if (t[i] >= w.to - 1.0 && active[i] > 0.5) active_at_end = true;
+      }
+      double err = 0.0, utilisation = 0.0, mean_load = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= std::max(acts, w.from) + 0.5 && t[i] < w.to) {
+          err += std::fabs(creep[i] - target[i]) / target[i];
+          utilisation += mu[i] / mu_max[i];
+          mean_load += load[i];
+          ++n;
+        }
+      err /= n; utilisation /= n; mean_load /= n;
+      const bool adhesion_limited = acts >= 0.0 && active_at_end;
+      std::printf("[case1 full] axle %d %s %.0f–%.0f s: load %.1f kN, %s, mean |creep−target| %.2f %%, μ/μ_max %.2f %%\n",
+                  a + 1, w.condition, w.from, std::min(w.to, 10.0), mean_load / 1e3,
+                  adhesion_limited ? "adhesion-limited" : "torque-limited", 100.0 * err, 100.0 * utilisation);
+      if (adhesion_limited) {
+        EXPECT_LE(err, 0.05) << "axle " << a + 1 << " " << w.condition << " from " << w.from;
+        EXPECT_GE(utilisation, 0.97) << "axle " << a + 1 << " " << w.condition << " from " << w.from;
+      } else {
+        // Torque-limited: the axle is heavier than the torque reference needs, so over the
+        // window's last second its creep stays below target, its controller off, and it uses
+        // less than its own adhesion maximum.
+        double late_creep = 0.0;
+        int m = 0;
+        for (std::size_t i = 0; i < t.size(); ++i)
+          if (t[i] >= w.to - 1.0 && t[i] < w.to) { late_creep += creep[i]; ++m; }
+        EXPECT_LT(late_creep / m, target.back()) << "axle " << a + 1 << " " << w.condition;
+        EXPECT_LT(utilisation, 0.99) << "axle " << a + 1 << " " << w.condition;
+        EXPECT_GT(mean_load, 219090.0) << "only axles heavier than static can be torque-limited";
+      }
+    }
+  }
+  // The total tractive effort of the full model against six single wheelsets.
+  const auto full_te = r.series("/vehicle/tractive_effort");
+  const auto single_force = s.series("/axles/creep_force");
+  const auto ts = s.series("/time");
+  for (const Window& w : {Window{4.7, 6.0, "dry"}, Window{6.5, 8.0, "wet"}, Window{8.5, 10.0, "dry"}}) {
+    double a = 0.0, b = 0.0;
+    int na = 0, nb = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) if (t[i] >= w.from && t[i] < w.to) { a += full_te[i]; ++na; }
+    for (std::size_t i = 0; i < ts.size(); ++i) if (ts[i] >= w.from && ts[i] < w.to) { b += 6.0 * single_force[i]; ++nb; }
+    a /= na; b /= nb;
+    std::printf("[case1 full vs 6 × single] %s %.1f–%.1f s: %.1f kN vs %.1f kN (%+.2f %%)\n", w.condition, w.from, w.to,
+                a / 1e3, b / 1e3, 100.0 * (a / b - 1.0));
+    EXPECT_NEAR(a, b, 0.03 * b);
+  }
+}
+
+TEST(LocomotiveModel, RunawayWheelSpinStopsWithTimeAndWheel) {
+  Scenario sc = loadScenario(kConfigs + "case1_locomotive.yaml");
+  sc.control.enabled = false;
+  try {
+    runInMemory(sc);
+    FAIL() << "expected a runaway-slip error";
+  } catch (const SimulationError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("runaway wheel spin at t = "), std::string::npos) << message;
+    EXPECT_NE(message.find("wheel creep = "), std::string::npos) << message;
+  }
+}
+
+TEST(LocomotiveModel, NonFiniteStateStopsWithTimeAndSignal) {
+  Scenario sc = loadScenario(kConfigs + "case1_locomotive.yaml");
+  sc.initial_speed_m_s = std::nan("");
+  try {
+    runInMemory(sc);
+    FAIL() << "expected a blow-up error";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("numerical blow-up at t = 0 s: generalized speed"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace locosim
