@@ -45,9 +45,8 @@ class DiscardingSink : public locosim::ResultSink {
   void commit() override {}
 };
 
-void BM_Case2Acceleration_NoOutput(benchmark::State& state) {
-  const locosim::Scenario scenario =
-      locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/case2_acceleration.yaml");
+void runWithoutOutput(benchmark::State& state, const char* config) {
+  const locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
   double simulated = 0.0, wall = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
@@ -58,6 +57,16 @@ void BM_Case2Acceleration_NoOutput(benchmark::State& state) {
   }
   state.counters["real_time_factor"] = simulated / wall;
 }
+
+void BM_Case2Acceleration_NoOutput(benchmark::State& state) { runWithoutOutput(state, "case2_acceleration.yaml"); }
 BENCHMARK(BM_Case2Acceleration_NoOutput)->Unit(benchmark::kMillisecond);
+
+// The full Co-Co model (Simbody, 28 degrees of freedom). Without output the run is
+// single-threaded; with HDF5 output the writer thread overlaps the file I/O.
+void BM_Case1Locomotive_SingleThread(benchmark::State& state) { runWithoutOutput(state, "case1_locomotive.yaml"); }
+BENCHMARK(BM_Case1Locomotive_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_Case1Locomotive_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_locomotive.yaml"); }
+BENCHMARK(BM_Case1Locomotive_Hdf5)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
