@@ -164,6 +164,24 @@ TEST(LocomotiveModel, Case1TracksTargetsOnAdhesionLimitedAxlesAndMatchesSixSingl
   }
 }
 
+TEST(LocomotiveModel, Case2KeepsEveryAxleNearItsTargetWhileAccelerating) {
+  Scenario sc = loadScenario(kConfigs + "case2_locomotive.yaml");
+  sc.simulation.duration_s = 100.0;  // the adhesion-limited part and the change to power-limited
+  const MemoryResults r = runInMemory(sc);
+  const auto t = r.series("/time"), v = r.series("/vehicle/speed");
+  for (int a = 0; a < 6; ++a) {
+    const auto creep = r.series("/axles/creep", a), target = r.series("/axles/creep_target", a);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= 5.0) worst = std::max(worst, (creep[i] - target[i]) / target[i]);
+    std::printf("[case2 full] axle %d: max creep excess over target after 5 s %.2f %%\n", a + 1, 100.0 * worst);
+    EXPECT_LE(worst, 0.10) << "axle " << a + 1;
+  }
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > 3.0) ASSERT_GE(v[i] - v[i - 1], -1e-6) << "speed must rise at t = " << t[i];
+  EXPECT_GT(v.back(), 10.0);  // from 10 km/h (2.8 m/s) to over 36 km/h in 100 s
+}
+
 TEST(LocomotiveModel, RunawayWheelSpinStopsWithTimeAndWheel) {
   Scenario sc = loadScenario(kConfigs + "case1_locomotive.yaml");
   sc.control.enabled = false;
