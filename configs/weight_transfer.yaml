@@ -2,8 +2,7 @@
 # (power-limited: 2900 kW / 11.1 m/s ≈ 261 kN, below the dry adhesion limit), dry rail, slip
 # controllers off, the locomotive's own running resistance off so that the coupler carries the
 # whole tractive effort; 30 s, so the steady axle loads under full power can be read.
-# The locomotive is held at 20 km/h; notch idle → 8 over the first 2 s, then 8; 10 s total.
-# Friction dry 0–6 s, wet 6–8 s, dry 8–10 s; creep target 0.07 dry, 0.15 wet; PI control.
+# Notch idle → 8 over the first 2 s, then 8.
 # Every key is documented in docs/config.md. Units are in the key names.
 description: "Weight transfer: 40 km/h held, notch 8, dry, no slip control, coupler carries the whole effort (full Co-Co model)"
 model: locomotive

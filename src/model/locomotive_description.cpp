@@ -272,7 +272,8 @@ LocomotiveDescription LocomotiveDescription::load(const std::string& path) {
   d.coupler_.damping_Ns_per_m = coupler.number("damping_Ns_per_m", NumberRule::between(0.0, 1e9, "N*s/m"));
 
   root.rejectUnknownKeys();
-  d.text_ = "# " + path + "\n" + readText(path) + "\n<!-- " + urdf_path + " -->\n" + readText(urdf_path);
+  d.text_ = readText(path);
+  d.urdf_text_ = readText(urdf_path);
   return d;
 }
 

@@ -83,8 +83,9 @@ class LocomotiveDescription {
   double totalMass_kg() const;
   /// Longitudinal axle positions, axle 1 first [m].
   std::vector<double> axleX_m() const;
-  /// The companion file and the URDF, concatenated, for the result file.
+  /// The companion YAML's text and the URDF's text, for the result file.
   const std::string& text() const { return text_; }
+  const std::string& urdfText() const { return urdf_text_; }
   const std::string& path() const { return path_; }
   const std::string& description() const { return description_; }
 
@@ -96,7 +97,7 @@ class LocomotiveDescription {
   CouplerData coupler_;
   WheelRailContactData contact_;
   double wheel_radius_m_ = 0.0, contact_y_m_ = 0.0, gear_ratio_ = 1.0;
-  std::string text_, path_, description_;
+  std::string text_, urdf_text_, path_, description_;
 };
 
 }  // namespace locosim

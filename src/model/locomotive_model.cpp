@@ -40,7 +40,7 @@ struct LocomotiveChannels {
                         "normal load of each wheel: axle 1 left, axle 1 right, axle 2 left, …"});
     wheel_force = l.add({"/wheels/creep_force", kWheels, "N", "longitudinal creep force of each wheel, same order"});
     coupler = l.add({"/coupler/force", 1, "N", "coupler force to the trailing train, tension positive"});
-    substeps = l.add({"/numerics/substeps", 1, "1", "integration sub-steps taken in this step (low-speed guard)",
+    substeps = l.add({"/numerics/substeps", 1, "1", "integration sub-steps of the step starting at this row (low-speed guard)",
                       ChannelType::Int32});
     for (int b = 0; b < 3; ++b) {
       const std::string base = "/bodies/" + d.bodies()[b].link;
@@ -124,6 +124,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   sink.setAttribute("/model", "mass", {d.totalMass_kg()}, "kg");
   sink.setAttribute("/model", "file", d.path());
   sink.setAttribute("/model", "text", d.text());
+  sink.setAttribute("/model", "urdf", d.urdfText());
   std::vector<double> row(layout.rowSize(), 0.0);
 
   // ---- power plant and one slip controller per axle -------------------------------------
@@ -307,12 +308,12 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     for (int a = 0; a < kAxles; ++a) reference_start[a] = plant.referenceTorque();
     captureControllerState();
     checkContact(t);
+    substeps = n == steps ? 1 : substepsNeeded(t);  // for the step starting now
     record(t);
     if (n == steps) break;
     // Advance: lags exactly over the step, mechanics by Heun (sub-stepped if needed).
     plant.advance(effort_demand, command.data());
     for (int a = 0; a < kAxles; ++a) torque_end[a] = plant.wheelTorque(a);
-    substeps = substepsNeeded(t);
     const double hs = h / substeps;
     std::array<double, kAxles> Ta = torque_start, Tb{};
     for (int j = 0; j < substeps; ++j) {
