@@ -56,6 +56,7 @@ control:
   kp_Nm: 1.5e6                 # K_P [N m per unit creep]; with the 33 ms motor lag the creep loop
                                # is damped at zeta ≈ 0.27 at 20 km/h (docs/control.md)
   ki_Nm_per_s: 1.0e7           # K_I [N m per unit creep per s]
+  configuration: axle          # locomotive | bogie | axle: one PI controller per axle (Fig 6.8)
   creep_target:
     type: per_condition        # s_opt by rail condition
     values: {dry: 0.07, wet: 0.15}

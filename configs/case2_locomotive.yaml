@@ -57,6 +57,7 @@ control:
   enabled: true
   kp_Nm: 3.0e6                 # K_P [N m per unit creep]
   ki_Nm_per_s: 0.0             # P-only
+  configuration: axle          # locomotive | bogie | axle: one PI controller per axle (Fig 6.8)
   creep_target:
     type: speed_dependent_optimum
     low_speed_value: 0.1       # s_opt up to the speed below [-]

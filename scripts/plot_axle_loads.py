@@ -6,7 +6,8 @@ layout (per-axle and per-wheel normal loads, coupler force, the /model geometry)
 and drawing the weight-transfer figure into one PNG, written atomically: axle
 loads against time, axle load change against tractive effort, wheel loads against
 time, and the final load changes with the whole-vehicle moment balance
-sum(x_i * dN_i) = -F_coupler * h.
+sum(x_i * dN_i) = -F_coupler * h. What it shares with plot_results.py (file checks,
+units, friction shading, output) is in locosim_plotting.py.
 
 Usage: scripts/plot_axle_loads.py FILE.h5 [-o OUT.png]
 
@@ -15,8 +16,6 @@ file, a missing dataset or attribute, or a file not written by the full
 locomotive model (`model: locomotive`).
 """
 
-import argparse
-import os
 import sys
 
 import h5py
@@ -27,7 +26,12 @@ import matplotlib.pyplot as plt  # noqa: E402  (backend must be chosen first)
 from matplotlib.lines import Line2D  # noqa: E402
 import numpy as np  # noqa: E402
 
+import locosim_plotting as lp  # noqa: E402
+
 N_TO_KN = 1e-3
+
+# Default PNG: FILE.h5 -> FILE_axle_loads.png next to it.
+OUTPUT_SUFFIX = "_axle_loads.png"
 
 # Series datasets (n,) and the units the conversions below assume.
 SERIES = {
@@ -47,90 +51,49 @@ MODEL_ATTRS = {
     "coupler_height": "m",
 }
 
-# Shading of friction conditions 1, 2, ... (condition 0 is the baseline, unshaded).
-CONDITION_COLOURS = ["tab:cyan", "tab:olive", "tab:purple", "tab:brown", "tab:pink"]
 # One colour per axle, axle 1 first; the front bogie warm, the rear bogie cool.
 AXLE_COLOURS = ["tab:red", "tab:orange", "tab:olive", "tab:green", "tab:blue", "tab:purple"]
-
-
-class ResultError(Exception):
-    """A result file that cannot be plotted; the message names file and dataset."""
 
 
 # --------------------------------------------------------------------------- reading
 
 
-def _text(value):
-    """An HDF5 string attribute as str (h5py may return bytes)."""
-    if isinstance(value, bytes):
-        return value.decode("utf-8", errors="replace")
-    return str(value)
-
-
-def _dataset(h5, path, name, expected_units):
-    if name not in h5 or not isinstance(h5[name], h5py.Dataset):
-        raise ResultError(f"{path}: missing dataset /{name}")
-    ds = h5[name]
-    units = _text(ds.attrs.get("units", expected_units))
-    if units != expected_units:
-        raise ResultError(
-            f"{path}: dataset /{name} has units '{units}', expected '{expected_units}'"
-        )
-    return ds[()]
-
-
 def _model_attr(group, path, name, expected_units):
     """A numeric /model attribute, checked against its companion <name>_units."""
     if name not in group.attrs:
-        raise ResultError(f"{path}: missing attribute /model@{name}")
-    units = _text(group.attrs.get(f"{name}_units", expected_units))
+        raise lp.ResultError(f"{path}: missing attribute /model@{name}")
+    units = lp.text(group.attrs.get(f"{name}_units", expected_units))
     if units != expected_units:
-        raise ResultError(
+        raise lp.ResultError(
             f"{path}: attribute /model@{name} has units '{units}', expected '{expected_units}'"
         )
     try:
         return np.asarray(group.attrs[name], dtype=float)
     except (TypeError, ValueError) as exc:
-        raise ResultError(f"{path}: attribute /model@{name} is not numeric") from exc
+        raise lp.ResultError(f"{path}: attribute /model@{name} is not numeric") from exc
 
 
 def _check_full_model(h5, path):
     """Files of the single-wheelset model have no /wheels and no /model group."""
     missing = [g for g in ("wheels", "model") if g not in h5 or not isinstance(h5[g], h5py.Group)]
     if missing:
-        model = _text(h5.attrs.get("model", "unknown"))
+        model = lp.text(h5.attrs.get("model", "unknown"))
         groups = " or ".join(f"/{g}" for g in missing)
-        raise ResultError(
+        raise lp.ResultError(
             f"{path}: not a result of the full locomotive model (model: locomotive); "
             f"this file was written by model '{model}' and has no {groups} group, "
             "so it holds no wheel loads or axle positions")
 
 
 def load_results(path):
-    """Reads the channels the figure needs; raises ResultError with a clear message."""
-    if not os.path.exists(path):
-        raise ResultError(f"{path}: no such file")
-    if not os.path.isfile(path):
-        raise ResultError(f"{path}: not a regular file")
-    if not h5py.is_hdf5(path):
-        raise ResultError(f"{path}: not an HDF5 file")
-    try:
-        h5 = h5py.File(path, "r")
-    except OSError as exc:
-        raise ResultError(f"{path}: cannot open HDF5 file: {exc}") from exc
-
-    with h5:
+    """Reads the channels the figure needs; raises lp.ResultError with a clear message."""
+    with lp.open_result(path) as h5:
         _check_full_model(h5, path)
-        data = {name: _dataset(h5, path, name, units) for name, units in SERIES.items()}
+        data = lp.read_datasets(h5, path, SERIES)
         n = np.asarray(data["time"]).shape[0] if np.ndim(data["time"]) == 1 else 0
         if n == 0:
-            raise ResultError(f"{path}: dataset /time is empty or not 1-D")
-        for name in SERIES:
-            data[name] = np.asarray(data[name]).reshape(-1)
-            if data[name].shape[0] != n:
-                raise ResultError(
-                    f"{path}: dataset /{name} has {data[name].shape[0]} rows, /time has {n}"
-                )
+            raise lp.ResultError(f"{path}: dataset /time is empty or not 1-D")
+        lp.flatten_series(data, path, SERIES, n)
 
         model = h5["model"]
         for name, units in MODEL_ATTRS.items():
@@ -138,61 +101,28 @@ def load_results(path):
         axle_x = data["axle_x"].reshape(-1)
         n_axles = axle_x.shape[0]
         if n_axles == 0:
-            raise ResultError(f"{path}: attribute /model@axle_x is empty")
+            raise lp.ResultError(f"{path}: attribute /model@axle_x is empty")
         data["axle_x"] = axle_x
         if data["coupler_height"].size != 1:
-            raise ResultError(f"{path}: attribute /model@coupler_height is not a scalar")
+            raise lp.ResultError(f"{path}: attribute /model@coupler_height is not a scalar")
         data["coupler_height"] = float(data["coupler_height"].reshape(-1)[0])
 
         for (name, units), columns in ((AXLE_LOAD, n_axles), (WHEEL_LOAD, 2 * n_axles)):
-            values = np.asarray(_dataset(h5, path, name, units))
+            values = np.asarray(lp.read_dataset(h5, path, name, units))
             if values.shape != (n, columns):
-                raise ResultError(
+                raise lp.ResultError(
                     f"{path}: dataset /{name} has shape {values.shape}, expected "
                     f"({n}, {columns}) for the {n_axles} axles of /model@axle_x")
             data[name] = values
 
-        if "condition_names" in h5["friction"].attrs:
-            names = _text(h5["friction"].attrs["condition_names"])
-            data["condition_names"] = [s.strip() for s in names.split(",")]
-        else:
-            data["condition_names"] = []
-        data["scenario"] = _text(h5.attrs.get("scenario", os.path.basename(path)))
-        data["description"] = _text(h5.attrs.get("description", ""))
+        names = lp.read_condition_names(h5)
+        data["condition_names"] = names if names is not None else []
+        lp.read_titles(h5, path, data)
         data["n_axles"] = n_axles
     return data
 
 
 # --------------------------------------------------------------------------- helpers
-
-
-def _spans(mask):
-    """(start, stop) index pairs of the runs where mask is True; stop is exclusive."""
-    edges = np.diff(np.concatenate(([0], mask.astype(np.int8), [0])))
-    return zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1))
-
-
-def _span_times(t, start, stop):
-    return t[start], t[stop] if stop < len(t) else t[-1]
-
-
-def condition_name(data, index):
-    names = data["condition_names"]
-    return names[index] if 0 <= index < len(names) else f"condition {index}"
-
-
-def shade_friction(ax, data):
-    """Shades where a friction condition other than the first is in force."""
-    t, condition = data["time"], data["friction/condition"]
-    for index in np.unique(condition):
-        if index == 0:
-            continue
-        colour = CONDITION_COLOURS[(index - 1) % len(CONDITION_COLOURS)]
-        label = f"{condition_name(data, index)} rail"
-        for start, stop in _spans(condition == index):
-            ax.axvspan(*_span_times(t, start, stop), color=colour, alpha=0.15,
-                       linewidth=0, label=label)
-            label = None  # one legend entry per condition
 
 
 def axle_colour(axle):
@@ -213,16 +143,6 @@ def moment_balance(data):
     return delta, moment_loads, moment_coupler
 
 
-def finish_time_panel(ax, data, title, ylabel, legend_loc, **legend):
-    shade_friction(ax, data)
-    ax.set_title(title)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel(ylabel)
-    ax.set_xlim(data["time"][0], data["time"][-1])
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc=legend_loc, fontsize=8, **legend)
-
-
 # --------------------------------------------------------------------------- panels
 
 
@@ -231,7 +151,7 @@ def plot_axle_loads(ax, data):
     for axle in range(data["n_axles"]):
         ax.plot(t, loads[:, axle], color=axle_colour(axle), linewidth=1.2,
                 label=f"axle {axle + 1}")
-    finish_time_panel(ax, data, "(a) Axle loads (both wheels)", "axle load [kN]",
+    lp.finish_time_panel(ax, data, "(a) Axle loads (both wheels)", "axle load [kN]",
                       "upper right", ncol=4)
     bottom, top = ax.get_ylim()
     ax.set_ylim(bottom, top + 0.3 * (top - bottom))  # headroom for the legend
@@ -261,7 +181,7 @@ def plot_load_change_vs_effort(ax, data):
     title = "(b) Axle load change against tractive effort (● = end of run)"
     if ramp < len(effort):
         change = data["time"][ramp]
-        rail = condition_name(data, int(data["friction/condition"][0]))
+        rail = lp.condition_name(data, int(data["friction/condition"][0]))
         title += f"\nbold: {rail} rail until t = {change:g} s, thin: after"
     ax.set_title(title)
     ax.set_xlabel("total tractive effort [kN]")
@@ -282,7 +202,7 @@ def plot_wheel_loads(ax, data):
     handles += [Line2D([], [], color="black", linewidth=0.7, label="left wheel"),
                 Line2D([], [], color="black", linewidth=0.7, linestyle="--",
                        label="right wheel")]
-    shade_friction(ax, data)
+    lp.shade_friction(ax, data)
     extra, labels = ax.get_legend_handles_labels()  # friction shading, if any
     ax.set_title("(c) Wheel loads")
     ax.set_xlabel("time [s]")
@@ -345,49 +265,28 @@ def draw_figure(data):
     return fig
 
 
-def save_atomically(fig, out_path):
-    """Writes to OUT.partial next to the target, then renames it into place."""
-    partial = out_path + ".partial"
-    try:
-        fig.savefig(partial, dpi=110, format="png")
-        os.replace(partial, out_path)
-    except BaseException:
-        if os.path.exists(partial):
-            os.remove(partial)
-        raise
-    finally:
-        plt.close(fig)
-
-
-def default_output(path):
-    root, ext = os.path.splitext(path)
-    return (root if ext.lower() in (".h5", ".hdf5") else path) + "_axle_loads.png"
+# --------------------------------------------------------------------------- command line
 
 
 def parse_args(argv):
-    parser = argparse.ArgumentParser(
-        description="Plot the axle and wheel loads of a locosim result file of the full "
-                    "locomotive model (model: locomotive) into one PNG.")
-    parser.add_argument("file", metavar="FILE.h5", help="result file written by `locosim run`")
-    parser.add_argument("-o", "--output", metavar="OUT.png",
-                        help="PNG to write (default: FILE with _axle_loads.png instead of .h5)")
+    parser = lp.argument_parser(
+        "Plot the axle and wheel loads of a locosim result file of the full "
+        "locomotive model (model: locomotive) into one PNG.", OUTPUT_SUFFIX)
     return parser.parse_args(argv)
+
+
+def plot(args):
+    """Draws the figure of args.file and returns the PNG written."""
+    data = load_results(args.file)
+    out_path = args.output or lp.default_output(args.file, OUTPUT_SUFFIX)
+    lp.check_output_dir(out_path)
+    lp.save_atomically(draw_figure(data), out_path)
+    return out_path
 
 
 def main(argv=None):
     args = parse_args(argv)
-    try:
-        data = load_results(args.file)
-        out_path = args.output or default_output(args.file)
-        out_dir = os.path.dirname(os.path.abspath(out_path))
-        if not os.path.isdir(out_dir):
-            raise ResultError(f"{out_path}: output directory {out_dir} does not exist")
-        save_atomically(draw_figure(data), out_path)
-    except (ResultError, OSError) as exc:
-        print(f"plot_axle_loads.py: error: {exc}", file=sys.stderr)
-        return 2
-    print(out_path)
-    return 0
+    return lp.run("plot_axle_loads.py", lambda: plot(args))
 
 
 if __name__ == "__main__":

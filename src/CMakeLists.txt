@@ -6,6 +6,8 @@ add_library(locosim_lib STATIC
   contact/adhesion_limit.cpp
   control/creep_target.cpp
   control/pi_slip_controller.cpp
+  control/reference_axle_detector.cpp
+  control/traction_controller.cpp
   core/scenario_runner.cpp
   io/config_node.cpp
   io/hdf5_result_writer.cpp

@@ -9,6 +9,7 @@ add_executable(locosim_tests
   contact/adhesion_limit_test.cpp
   control/pi_slip_controller_test.cpp
   control/creep_target_test.cpp
+  control/traction_controller_test.cpp
   core/heun_test.cpp
   core/simbody_ndebug_test.cpp
   io/config_loader_test.cpp

@@ -13,6 +13,7 @@
 #include "contact/polach.h"
 #include "control/creep_target.h"
 #include "control/pi_slip_controller.h"
+#include "control/reference_axle_detector.h"
 #include "model/locomotive_description.h"
 #include "powertrain/notch_schedule.h"
 #include "powertrain/power_plant.h"
@@ -43,6 +44,8 @@ struct ControlSettings {
   bool enabled = true;
   PiGains gains;
   CreepTarget creep_target;
+  std::string configuration = "axle";  ///< locomotive | bogie | axle (full model)
+  ReferenceAxleDetector reference_axle;  ///< detection block of locomotive and bogie control
 };
 
 struct Scenario {

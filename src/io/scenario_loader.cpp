@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/units.h"
+#include "control/traction_controller.h"
 #include "io/config_node.h"
 
 namespace locosim {
@@ -173,6 +174,26 @@ void readControl(const ConfigNode& node, Scenario& sc) {
   c.enabled = node.boolean("enabled");
   c.gains.kp_Nm = node.number("kp_Nm", NumberRule::between(0.0, 1e10, "N*m per unit creep"));
   c.gains.ki_Nm_per_s = node.number("ki_Nm_per_s", NumberRule::between(0.0, 1e11, "N*m per unit creep per s"));
+  c.configuration = node.choice("configuration", "axle", {"locomotive", "bogie", "axle"});
+  if (!sc.locomotive && c.configuration != "axle")
+    node.fail("configuration", "needs model: locomotive; the single-wheelset model has one axle (use axle)");
+  const std::string reference = node.text("reference_axle", "fastest");
+  try {
+    c.reference_axle = ReferenceAxleDetector::parse(reference);
+    const auto controller = makeTractionController(c.configuration, c.gains, 1e-3, c.reference_axle);
+    const double creep[kLocomotiveAxles] = {};
+    for (int a : c.reference_axle.fixedAxles())
+      if (a > kLocomotiveAxles) throw std::invalid_argument("axle " + std::to_string(a) + " does not exist (axles 1…6)");
+    if (c.reference_axle.rule() == ReferenceAxleDetector::Rule::Fixed) {
+      const std::size_t given = c.reference_axle.fixedAxles().size();
+      if (given != 1 && given != static_cast<std::size_t>(controller->controllers()))
+        throw std::invalid_argument("give one axle, or one per controller (" + std::to_string(controller->controllers()) + ")");
+      for (int g = 0; g < controller->controllers(); ++g)
+        if (controller->groups()[g].size() > 1) c.reference_axle.choose(controller->groups()[g], creep, g);
+    }
+  } catch (const std::invalid_argument& e) {
+    node.fail("reference_axle", std::string("is not valid for ") + c.configuration + " control: " + e.what());
+  }
   const ConfigNode target = node.child("creep_target");
   const std::string type = target.choice("type", {"constant", "per_condition", "speed_dependent_optimum"});
   const NumberRule creep_rule = NumberRule::above(0.0, 1.0, "1");

@@ -11,6 +11,7 @@
 
 #include "contact/adhesion_limit.h"
 #include "control/slip_estimator.h"
+#include "control/traction_controller.h"
 #include "core/errors.h"
 #include "core/units.h"
 #include "model/locomotive_forces.h"
@@ -32,10 +33,13 @@ std::string number(double value) {
 
 /// The channels only the full model has.
 struct LocomotiveChannels {
-  int wheel_load, wheel_force, coupler, substeps;
+  int wheel_load, wheel_force, coupler, substeps, reference_axle;
   std::array<int, 3> body_x{}, body_z{}, body_pitch{};
 
-  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d) {
+  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers) {
+    reference_axle = l.add({"/control/reference_axle", controllers, "1",
+                            "axle (1…6) each controller regulates, chosen by the detection block; 0 = group mean",
+                            ChannelType::Int32});
     wheel_load = l.add({"/wheels/normal_load", kWheels, "N",
                         "normal load of each wheel: axle 1 left, axle 1 right, axle 2 left, …"});
     wheel_force = l.add({"/wheels/creep_force", kWheels, "N", "longitudinal creep force of each wheel, same order"});
@@ -111,10 +115,16 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   train.setOneU(state, 0, V0);
   const double train_x0 = d.coupler().point.x;
 
+  // ---- traction control: locomotive, bogie or axle configuration -------------------------
+  const std::unique_ptr<TractionController> control = makeTractionController(
+      sc.control.configuration, sc.control.gains, sim.controlPeriod_s(), sc.control.reference_axle);
+  ControlOutputs control_out;
+  control_out.reference_axle.assign(control->controllers(), 0);
+
   // ---- output channels ------------------------------------------------------------------
   ChannelLayout layout;
   const TractionChannels ch(layout, kAxles);
-  const LocomotiveChannels lc(layout, d);
+  const LocomotiveChannels lc(layout, d, control->controllers());
   sink.begin(layout);
   std::string names;
   for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;
@@ -127,13 +137,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   sink.setAttribute("/model", "urdf", d.urdfText());
   std::vector<double> row(layout.rowSize(), 0.0);
 
-  // ---- power plant and one slip controller per axle -------------------------------------
+  // ---- power plant, creep targets, adhesion optimum per axle -----------------------------
   PowerPlant plant(sc.power_plant, kAxles, kAxles, r, h);
-  std::array<PiSlipController, kAxles> controllers;
   std::array<CreepTarget, kAxles> targets;
   std::array<AdhesionOptimumCache, kAxles> optimum;
   for (int i = 0; i < kAxles; ++i) {
-    controllers[i] = PiSlipController(sc.control.gains, sim.controlPeriod_s());
     targets[i] = sc.control.creep_target;
     optimum[i] = AdhesionOptimumCache(0.05, 500.0);
   }
@@ -192,7 +200,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     controller_state[0] = plant.referenceTorque();
     for (int a = 0; a < kAxles; ++a) {
       controller_state[1 + a] = plant.wheelTorque(a);
-      controller_state[1 + kAxles + a] = controllers[a].integral();
+      controller_state[1 + kAxles + a] = a < control->controllers() ? control->integral(a) : 0.0;
     }
   };
   auto record = [&](double t) {
@@ -224,7 +232,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       row[ch.mu_est + a] = load > 0.0 ? force / load : 0.0;
       row[ch.mu_max + a] = optimum[a].get(0.5 * load, left.ground_speed_m_s, left.condition, sc.contact,
                                           settings.friction[left.condition]).coefficient;
-      row[ch.active + a] = controllers[a].active() ? 1.0 : 0.0;
+      row[ch.active + a] = control_out.active[a] ? 1.0 : 0.0;
       row[ch.torque_reduction + a] = reduction[a];
     }
     row[ch.tractive_effort] = total;
@@ -237,6 +245,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       row[lc.wheel_force + w] = wheels[w].creep_force_N;
     }
     row[lc.coupler] = contact->couplerForce_N();
+    for (int c = 0; c < control->controllers(); ++c) row[lc.reference_axle + c] = control_out.reference_axle[c];
     row[lc.substeps] = substeps;
     for (int b = 0; b < 3; ++b) {
       const Vec3& p = bodies[b].getBodyOriginLocation(state);
@@ -298,10 +307,18 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       notch = sc.notch.notchAt(t);
       effort_demand = plant.demandedEffort(notch, V);
       power_limited = sc.power_plant.curve.powerLimited(notch, V);
+      ControlInputs in;
+      in.ground_speed_m_s = V;
+      in.reference_torque_Nm = plant.referenceTorque();
+      in.speed_floor_m_s = sim.creep_speed_floor_m_s;
       for (int a = 0; a < kAxles; ++a) {
         creep_target[a] = targets[a].at(V, contact->wheels()[2 * a].condition);
-        const double estimate = estimateCreep(axleSpin(a) * r, V, sim.creep_speed_floor_m_s);
-        reduction[a] = sc.control.enabled ? controllers[a].update(creep_target[a], estimate, plant.referenceTorque()) : 0.0;
+        in.creep_target[a] = creep_target[a];
+        in.wheel_speed_m_s[a] = axleSpin(a) * r;
+      }
+      if (sc.control.enabled) control->update(in, control_out);
+      for (int a = 0; a < kAxles; ++a) {
+        reduction[a] = control_out.reduction_Nm[a];
         command[a] = plant.limitTorque(plant.referenceTorque() + reduction[a]);
       }
     }

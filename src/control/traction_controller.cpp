@@ -1,0 +1,71 @@
+// locosim — traction control configurations (see traction_controller.h).
+#include "control/traction_controller.h"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+#include "control/slip_estimator.h"
+
+namespace locosim {
+
+GroupSlipControl::GroupSlipControl(std::vector<std::vector<int>> groups, const PiGains& gains, double sample_period_s,
+                                   ReferenceAxleDetector detector)
+    : groups_(std::move(groups)), pi_(groups_.size(), PiSlipController(gains, sample_period_s)), detector_(detector) {}
+
+void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
+  std::array<double, kLocomotiveAxles> creep{};
+  for (int a = 0; a < kLocomotiveAxles; ++a)
+    creep[a] = estimateCreep(in.wheel_speed_m_s[a], in.ground_speed_m_s, in.speed_floor_m_s);
+  out.reference_axle.resize(groups_.size());
+  for (std::size_t c = 0; c < groups_.size(); ++c) {
+    const std::vector<int>& axles = groups_[c];
+    double target = 0.0;
+    ReferenceAxleDetector::Choice choice;
+    if (axles.size() == 1) {
+      choice = {axles[0] + 1, creep[axles[0]]};
+      target = in.creep_target[axles[0]];
+    } else {
+      choice = detector_.choose(axles, creep.data(), static_cast<int>(c));
+      if (choice.axle > 0) {
+        target = in.creep_target[choice.axle - 1];
+      } else {
+        for (int a : axles) target += in.creep_target[a] / static_cast<double>(axles.size());
+      }
+    }
+    const double reduction = pi_[c].update(target, choice.creep, in.reference_torque_Nm);
+    for (int a : axles) {
+      out.reduction_Nm[a] = reduction;
+      out.active[a] = pi_[c].active();
+    }
+    out.reference_axle[c] = choice.axle;
+  }
+}
+
+namespace {
+
+using Factory = std::function<std::vector<std::vector<int>>()>;
+
+const std::map<std::string, Factory>& factories() {
+  static const std::map<std::string, Factory> table = {
+      {"locomotive", [] { return std::vector<std::vector<int>>{{0, 1, 2, 3, 4, 5}}; }},
+      {"bogie", [] { return std::vector<std::vector<int>>{{0, 1, 2}, {3, 4, 5}}; }},
+      {"axle", [] { return std::vector<std::vector<int>>{{0}, {1}, {2}, {3}, {4}, {5}}; }},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::string tractionControlNames() { return "locomotive, bogie, axle"; }
+
+std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,
+                                                           double sample_period_s, const ReferenceAxleDetector& detector) {
+  const auto found = factories().find(name);
+  if (found == factories().end())
+    throw std::invalid_argument("unknown traction control configuration '" + name + "'; valid are: " +
+                                tractionControlNames());
+  return std::make_unique<GroupSlipControl>(found->second(), gains, sample_period_s, detector);
+}
+
+}  // namespace locosim

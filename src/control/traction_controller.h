@@ -1,0 +1,75 @@
+// locosim — traction control configurations (SPEC §1, Figures 6.6–6.8).
+// Owns: the TractionController interface — explicit inputs (ground speed, six wheel speeds,
+// creep targets, reference torque) to six torque reductions — and the name → factory table
+// of the three configurations:
+//   locomotive  one slip estimator and PI controller for all six axles; the detection block
+//               picks the reference axle among ω1…ω6; one command to all six motors (Fig 6.6);
+//   bogie       one controller per bogie, reference axle among that bogie's three (Fig 6.7);
+//   axle        one controller per axle, no detection block (Fig 6.8).
+// Each controller is a PiSlipController on excess slip; the torque limiter is the caller's.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/pi_slip_controller.h"
+#include "control/reference_axle_detector.h"
+
+namespace locosim {
+
+constexpr int kLocomotiveAxles = 6;
+
+struct ControlInputs {
+  double ground_speed_m_s = 0.0;
+  std::array<double, kLocomotiveAxles> wheel_speed_m_s{};  ///< ω·r of each axle
+  std::array<double, kLocomotiveAxles> creep_target{};     ///< s_opt under each axle
+  double reference_torque_Nm = 0.0;                         ///< T_ref per axle before control
+  double speed_floor_m_s = 0.5;                             ///< creep estimate guard
+};
+
+struct ControlOutputs {
+  std::array<double, kLocomotiveAxles> reduction_Nm{};      ///< ΔT ≤ 0 for each axle's motor
+  std::array<bool, kLocomotiveAxles> active{};              ///< its controller is reducing torque
+  std::vector<int> reference_axle;                          ///< per controller, 1-based; 0 = mean
+};
+
+class TractionController {
+ public:
+  virtual ~TractionController() = default;
+  /// Number of independent controllers (1, 2 or 6).
+  virtual int controllers() const = 0;
+  /// The axles (0-based) each controller commands.
+  virtual const std::vector<std::vector<int>>& groups() const = 0;
+  /// One control sample.
+  virtual void update(const ControlInputs& in, ControlOutputs& out) = 0;
+  /// Integral of controller `c` (for the State mirror).
+  virtual double integral(int c) const = 0;
+};
+
+/// A configuration of group controllers: `groups[c]` lists the axles controller c commands.
+/// The three named configurations are this with 1, 2 or 6 groups.
+class GroupSlipControl : public TractionController {
+ public:
+  GroupSlipControl(std::vector<std::vector<int>> groups, const PiGains& gains, double sample_period_s,
+                   ReferenceAxleDetector detector);
+  int controllers() const override { return static_cast<int>(groups_.size()); }
+  const std::vector<std::vector<int>>& groups() const override { return groups_; }
+  void update(const ControlInputs& in, ControlOutputs& out) override;
+  double integral(int c) const override { return pi_[c].integral(); }
+
+ private:
+  std::vector<std::vector<int>> groups_;
+  std::vector<PiSlipController> pi_;
+  ReferenceAxleDetector detector_;
+};
+
+/// The valid configuration names, "locomotive, bogie, axle".
+std::string tractionControlNames();
+/// Builds the configuration `name`; std::invalid_argument (listing the valid names) for an
+/// unknown one. `detector` is ignored by `axle`.
+std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,
+                                                           double sample_period_s, const ReferenceAxleDetector& detector);
+
+}  // namespace locosim
