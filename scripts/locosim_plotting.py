@@ -169,6 +169,18 @@ def default_output(path, suffix):
     return (root if ext.lower() in (".h5", ".hdf5") else path) + suffix
 
 
+def write_png(args, output_suffix, draw):
+    """Saves the figure draw() returns as a PNG and returns the path written.
+
+    The path is args.output, or by default args.file with output_suffix. draw() is
+    only called once the output directory is known to exist.
+    """
+    out_path = args.output or default_output(args.file, output_suffix)
+    check_output_dir(out_path)
+    save_atomically(draw(), out_path)
+    return out_path
+
+
 # --------------------------------------------------------------------------- command line
 
 

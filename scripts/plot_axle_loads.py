@@ -86,7 +86,7 @@ def _check_full_model(h5, path):
 
 
 def load_results(path):
-    """Reads the channels the figure needs; raises lp.ResultError with a clear message."""
+    """Reads the channels the figure needs; raises ResultError with a clear message."""
     with lp.open_result(path) as h5:
         _check_full_model(h5, path)
         data = lp.read_datasets(h5, path, SERIES)
@@ -152,7 +152,7 @@ def plot_axle_loads(ax, data):
         ax.plot(t, loads[:, axle], color=axle_colour(axle), linewidth=1.2,
                 label=f"axle {axle + 1}")
     lp.finish_time_panel(ax, data, "(a) Axle loads (both wheels)", "axle load [kN]",
-                      "upper right", ncol=4)
+                         "upper right", ncol=4)
     bottom, top = ax.get_ylim()
     ax.set_ylim(bottom, top + 0.3 * (top - bottom))  # headroom for the legend
 
@@ -278,10 +278,7 @@ def parse_args(argv):
 def plot(args):
     """Draws the figure of args.file and returns the PNG written."""
     data = load_results(args.file)
-    out_path = args.output or lp.default_output(args.file, OUTPUT_SUFFIX)
-    lp.check_output_dir(out_path)
-    lp.save_atomically(draw_figure(data), out_path)
-    return out_path
+    return lp.write_png(args, OUTPUT_SUFFIX, lambda: draw_figure(data))
 
 
 def main(argv=None):

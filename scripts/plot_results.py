@@ -73,7 +73,7 @@ def _as_columns(values, n, path, name):
 
 
 def load_results(path):
-    """Reads the channels the figure needs; raises lp.ResultError with a clear message."""
+    """Reads the channels the figure needs; raises ResultError with a clear message."""
     with lp.open_result(path) as h5:
         data = lp.read_datasets(h5, path, SERIES)
         n = data["time"].shape[0]
@@ -141,7 +141,7 @@ def plot_traction(ax, data, axle):
     ax.plot(t, data["axles/mu_max"][:, axle], color="tab:red", linestyle="--",
             linewidth=1.0, label="maximum possible μ")
     lp.finish_time_panel(ax, data, "Traction coefficient", "traction coefficient [1]",
-                      "lower right")
+                         "lower right")
 
 
 def plot_traction_vs_creep(ax, data, axle):
@@ -237,10 +237,7 @@ def plot(args):
         raise lp.ResultError(
             f"{args.file}: --axle {args.axle} out of range, the file has "
             f"{data['n_axles']} axle(s)")
-    out_path = args.output or lp.default_output(args.file, OUTPUT_SUFFIX)
-    lp.check_output_dir(out_path)
-    lp.save_atomically(draw_figure(data, args.axle - 1), out_path)
-    return out_path
+    return lp.write_png(args, OUTPUT_SUFFIX, lambda: draw_figure(data, args.axle - 1))
 
 
 def main(argv=None):

@@ -17,6 +17,8 @@ add_library(locosim_lib STATIC
   model/traction_channels.cpp
   model/locomotive_forces.cpp
   model/locomotive_model.cpp
+  powertrain/dc_generator_drive.cpp
+  powertrain/dc_series_motor.cpp
   powertrain/notch_schedule.cpp
   powertrain/power_plant.cpp
   powertrain/tractive_effort.cpp

@@ -19,6 +19,7 @@ add_executable(locosim_tests
   model/locomotive_model_test.cpp
   model/locomotive_description_test.cpp
   powertrain/power_plant_test.cpp
+  powertrain/dc_drive_test.cpp
   vehicle/train_resistance_test.cpp
 )
 target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)

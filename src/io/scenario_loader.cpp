@@ -92,6 +92,19 @@ void readPowerPlant(const ConfigNode& node, Scenario& sc) {
     node.fail("speed_limit_band_kmh", "has no effect without power_plant.speed_limit_kmh; set both or neither");
   }
 
+  sc.drive = node.choice("drive", "ac_inverter", {"ac_inverter", "dc_series_parallel"});
+  if (sc.drive == "dc_series_parallel") {
+    if (!sc.locomotive) node.fail("drive", "needs model: locomotive (six motors on one generator)");
+    const ConfigNode dc = node.child("dc_drive");
+    sc.dc_drive.motor.saturated_flux_constant_Nm_per_A =
+        dc.number("saturated_flux_constant_Nm_per_A", NumberRule::above(0.0, 1e4, "N*m/A at the axle"));
+    sc.dc_drive.motor.knee_current_A = dc.number("knee_current_A", NumberRule::above(0.0, 1e5, "A"));
+    sc.dc_drive.motor.resistance_ohm = dc.number("resistance_ohm", NumberRule::above(0.0, 10.0, "ohm"));
+    sc.dc_drive.max_voltage_V = dc.number("max_voltage_V", NumberRule::above(0.0, 1e5, "V"));
+    sc.dc_drive.excitation_lag_s = dc.number("excitation_lag_s", NumberRule::between(0.0, 10.0, "s"));
+  } else if (node.has("dc_drive")) {
+    node.fail("dc_drive", "is only used with drive: dc_series_parallel");
+  }
   std::vector<NotchSchedule::Point> points;
   for (const ConfigNode& item : node.list("notch_schedule")) {
     NotchSchedule::Point p;
@@ -249,6 +262,11 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);
   readControl(root.child("control"), sc);
+  if (sc.drive == "dc_series_parallel" && sc.control.configuration != "locomotive")
+    root.child("control").fail("configuration",
+                               "cannot drive a dc_series_parallel locomotive: its six motors share one generator, so "
+                               "only locomotive control (one command to the generator) makes physical sense; " +
+                                   sc.control.configuration + " control needs one inverter per group (drive: ac_inverter)");
   root.rejectUnknownKeys();
   sc.resolved_config = root.resolvedText();
   return sc;

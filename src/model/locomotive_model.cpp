@@ -139,6 +139,9 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   // ---- power plant, creep targets, adhesion optimum per axle -----------------------------
   PowerPlant plant(sc.power_plant, kAxles, kAxles, r, h);
+  const bool dc = sc.drive == "dc_series_parallel";
+  DcGeneratorDrive generator(sc.dc_drive);
+  std::array<double, kAxles> dc_torque{};  // DC motor torques at the start of the step
   std::array<CreepTarget, kAxles> targets;
   std::array<AdhesionOptimumCache, kAxles> optimum;
   for (int i = 0; i < kAxles; ++i) {
@@ -297,7 +300,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     const double t = n * h;
     checkState(t);
     // Evaluate at the start of the step with the torques applied there: the row's signals.
-    for (int a = 0; a < kAxles; ++a) torque_start[a] = plant.wheelTorque(a);
+    for (int a = 0; a < kAxles; ++a) torque_start[a] = dc ? dc_torque[a] : plant.wheelTorque(a);
     applied = torque_start;
     q0 = state.getQ();
     u0 = state.getU();
@@ -330,7 +333,13 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     if (n == steps) break;
     // Advance: lags exactly over the step, mechanics by Heun (sub-stepped if needed).
     plant.advance(effort_demand, command.data());
-    for (int a = 0; a < kAxles; ++a) torque_end[a] = plant.wheelTorque(a);
+    if (dc) {  // the command (one for all six) sets the generator; each motor follows its own speed
+      std::array<double, kAxles> omega{};
+      for (int a = 0; a < kAxles; ++a) omega[a] = axleSpin(a);
+      generator.advance(command[0], omega, h);
+      for (int a = 0; a < kAxles; ++a) dc_torque[a] = generator.torque_Nm(a);
+    }
+    for (int a = 0; a < kAxles; ++a) torque_end[a] = dc ? dc_torque[a] : plant.wheelTorque(a);
     const double hs = h / substeps;
     std::array<double, kAxles> Ta = torque_start, Tb{};
     for (int j = 0; j < substeps; ++j) {
