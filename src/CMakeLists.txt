@@ -9,6 +9,7 @@ add_library(locosim_lib STATIC
   control/reference_axle_detector.cpp
   control/traction_controller.cpp
   core/scenario_runner.cpp
+  io/comparison_metrics.cpp
   io/config_node.cpp
   io/hdf5_result_writer.cpp
   io/scenario_loader.cpp
@@ -40,6 +41,8 @@ add_executable(locosim
   cli/main.cpp
   cli/run_command.cpp
   cli/curve_command.cpp
+  cli/compare_command.cpp
   cli/progress_bar.cpp
 )
 target_link_libraries(locosim PRIVATE locosim_lib CLI11::CLI11)
+target_compile_definitions(locosim PRIVATE LOCOSIM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -33,3 +33,5 @@ add_test(NAME scripts.plot_results
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_results_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_axle_loads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_axle_loads_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.compare
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})

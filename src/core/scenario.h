@@ -3,6 +3,7 @@
 // (io/scenario_loader.cpp fills it from a YAML file and rejects bad input). No YAML here.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -59,6 +60,8 @@ struct Scenario {
   SimulationSettings simulation;
   MotionMode motion = MotionMode::TrainDynamics;
   double initial_speed_m_s = 0.0;
+  /// Reported by comparisons: time and distance to reach it; NaN if not set [m/s].
+  double target_speed_m_s = std::numeric_limits<double>::quiet_NaN();
 
   TrainComposition train;
   ResistanceModel resistance = ResistanceModel::ModifiedDavis;

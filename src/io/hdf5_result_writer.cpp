@@ -23,6 +23,13 @@ namespace locosim {
 
 namespace {
 
+/// Debian's HDF5 is the serial (not thread-safe) build: every call into the library, from
+/// any writer of this process (runs in parallel by `locosim compare`), holds this lock.
+std::mutex& hdf5Library() {
+  static std::mutex lock;
+  return lock;
+}
+
 void writeStringAttribute(H5::H5Object& object, const std::string& name, const std::string& value) {
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
   type.setCset(H5T_CSET_UTF8);
@@ -135,6 +142,7 @@ struct Hdf5ResultWriter::File {
       lock.unlock();
       std::exception_ptr failure;
       try {
+        std::lock_guard<std::mutex> library(hdf5Library());
         writeBlock(writing.get(), rows_writing);
       } catch (...) {
         failure = std::current_exception();
@@ -179,10 +187,11 @@ struct Hdf5ResultWriter::File {
 
 Hdf5ResultWriter::Hdf5ResultWriter(std::string path, int rows_per_block)
     : path_(std::move(path)), rows_per_block_(rows_per_block) {
-  H5::Exception::dontPrint();
   const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   file_ = std::make_unique<File>();
+  std::lock_guard<std::mutex> library(hdf5Library());
+  H5::Exception::dontPrint();
   try {
     file_->h5 = H5::H5File(temporaryPath(), H5F_ACC_TRUNC);
   } catch (const H5::Exception& e) {
@@ -194,6 +203,7 @@ Hdf5ResultWriter::~Hdf5ResultWriter() {
   if (committed_ || !file_) return;
   file_->stopWriter();
   try {
+    std::lock_guard<std::mutex> library(hdf5Library());
     file_->datasets.clear();
     file_->h5.close();
   } catch (...) {
@@ -203,6 +213,7 @@ Hdf5ResultWriter::~Hdf5ResultWriter() {
 
 void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   File& f = *file_;
+  std::unique_lock<std::mutex> library(hdf5Library());
   f.layout = layout;
   f.block_rows = static_cast<hsize_t>(rows_per_block_);
   f.filling.reset(new double[f.block_rows * layout.rowSize()]);
@@ -224,6 +235,7 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
     writeStringAttribute(dataset, "description", spec.description);
     f.datasets.push_back(dataset);
   }
+  library.unlock();
   f.thread = std::thread([&f] { f.runWriter(); });
 }
 
@@ -237,6 +249,7 @@ void Hdf5ResultWriter::appendRow(const double* row) {
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name, const std::string& value) {
   file_->waitIdle();
+  std::lock_guard<std::mutex> library(hdf5Library());
   H5::Group g = file_->openGroup(group);
   writeStringAttribute(g, name, value);
 }
@@ -244,6 +257,7 @@ void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string&
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name,
                                     const std::vector<double>& value, const std::string& unit) {
   file_->waitIdle();
+  std::lock_guard<std::mutex> library(hdf5Library());
   H5::Group g = file_->openGroup(group);
   const hsize_t dims[1] = {value.size()};
   H5::DataSpace space = value.size() == 1 ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(1, dims);
@@ -257,8 +271,11 @@ void Hdf5ResultWriter::commit() {
   if (f.rows_filling > 0) f.handOff();
   f.waitIdle();
   f.stopWriter();
-  f.datasets.clear();
-  f.h5.close();
+  {
+    std::lock_guard<std::mutex> library(hdf5Library());
+    f.datasets.clear();
+    f.h5.close();
+  }
   // Remove an older result first: renaming over an existing file makes ext4 flush the new
   // one to disk synchronously (auto_da_alloc), which costs more than the whole run.
   std::error_code ignored;

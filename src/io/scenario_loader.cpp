@@ -37,6 +37,8 @@ void readMotion(const ConfigNode& node, Scenario& sc) {
   const std::string type = node.choice("type", {"constant_speed", "train_dynamics"});
   sc.motion = type == "constant_speed" ? MotionMode::ConstantSpeed : MotionMode::TrainDynamics;
   sc.initial_speed_m_s = kmhToMps(node.number("initial_speed_kmh", NumberRule::between(0.0, 400.0, "km/h")));
+  if (const auto target = node.optionalNumber("target_speed_kmh", NumberRule::above(0.0, 400.0, "km/h")))
+    sc.target_speed_m_s = kmhToMps(*target);
   if (sc.motion == MotionMode::ConstantSpeed && !(sc.initial_speed_m_s > 0.0))
     node.fail("initial_speed_kmh", "must be > 0 for motion.type constant_speed (the speed that is held)");
 }
@@ -93,8 +95,11 @@ void readPowerPlant(const ConfigNode& node, Scenario& sc) {
   }
 
   sc.drive = node.choice("drive", "ac_inverter", {"ac_inverter", "dc_series_parallel"});
-  if (sc.drive == "dc_series_parallel") {
-    if (!sc.locomotive) node.fail("drive", "needs model: locomotive (six motors on one generator)");
+  if (sc.drive == "dc_series_parallel" && !sc.locomotive)
+    node.fail("drive", "needs model: locomotive (six motors on one generator)");
+  // dc_drive is required by dc_series_parallel and may stand in any config (so that a
+  // comparison can switch drives); it is read and checked whenever present.
+  if (sc.drive == "dc_series_parallel" || node.has("dc_drive")) {
     const ConfigNode dc = node.child("dc_drive");
     sc.dc_drive.motor.saturated_flux_constant_Nm_per_A =
         dc.number("saturated_flux_constant_Nm_per_A", NumberRule::above(0.0, 1e4, "N*m/A at the axle"));
@@ -102,8 +107,6 @@ void readPowerPlant(const ConfigNode& node, Scenario& sc) {
     sc.dc_drive.motor.resistance_ohm = dc.number("resistance_ohm", NumberRule::above(0.0, 10.0, "ohm"));
     sc.dc_drive.max_voltage_V = dc.number("max_voltage_V", NumberRule::above(0.0, 1e5, "V"));
     sc.dc_drive.excitation_lag_s = dc.number("excitation_lag_s", NumberRule::between(0.0, 10.0, "s"));
-  } else if (node.has("dc_drive")) {
-    node.fail("dc_drive", "is only used with drive: dc_series_parallel");
   }
   std::vector<NotchSchedule::Point> points;
   for (const ConfigNode& item : node.list("notch_schedule")) {

@@ -1,0 +1,247 @@
+// locosim — `locosim compare CONFIG --variants control:drive,… [-o DIR]`.
+// Owns: turning one scenario into one run per variant (control configuration and drive set
+// in the config text, so each variant is validated and resolved as its own config), running
+// the variants in parallel (one thread each), one HDF5 file per variant, and the summary
+// table (CSV and Markdown) of the comparison figures; then the comparison plot, if the plot
+// script is available. Exit codes: 0 done, 1 a run stopped, 2 bad input.
+#include "cli/compare_command.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "control/traction_controller.h"
+#include "core/errors.h"
+#include "core/scenario_runner.h"
+#include "core/units.h"
+#include "io/comparison_metrics.h"
+#include "io/hdf5_result_writer.h"
+#include "io/scenario_loader.h"
+
+#ifndef LOCOSIM_SCRIPTS_DIR
+#define LOCOSIM_SCRIPTS_DIR ""
+#endif
+
+namespace locosim {
+namespace {
+
+struct CompareOptions {
+  std::string config;
+  std::string variants;
+  std::string output_dir = "results";
+  bool plot = true;
+  int jobs = 0;  // 0: one thread per variant
+};
+
+struct Variant {
+  std::string configuration, drive, label;
+  Scenario scenario;
+  std::string output;
+  ComparisonFigures figures;
+  double wall_s = 0.0;
+  std::string error;
+};
+
+std::vector<Variant> parseVariants(const std::string& text) {
+  std::vector<Variant> variants;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    const auto colon = item.find(':');
+    if (colon == std::string::npos)
+      throw ConfigError("--variants: '" + item + "' is not control:drive (e.g. bogie:ac_inverter)");
+    Variant v;
+    v.configuration = item.substr(0, colon);
+    v.drive = item.substr(colon + 1);
+    if (v.configuration != "locomotive" && v.configuration != "bogie" && v.configuration != "axle")
+      throw ConfigError("--variants: '" + v.configuration + "' is not a control configuration; valid are: " +
+                        tractionControlNames());
+    if (v.drive != "ac_inverter" && v.drive != "dc_series_parallel")
+      throw ConfigError("--variants: '" + v.drive + "' is not a drive; valid are: ac_inverter, dc_series_parallel");
+    v.label = v.configuration + "_" + v.drive;
+    variants.push_back(std::move(v));
+  }
+  if (variants.size() < 2) throw ConfigError("--variants: give at least two variants, e.g. bogie:ac_inverter,axle:ac_inverter");
+  return variants;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+void writeSummary(const std::string& base, const std::vector<Variant>& variants, double target_kmh) {
+  const int axles = static_cast<int>(variants.front().figures.utilisation.size());
+  std::vector<std::string> header = {"variant", "mean_tractive_effort_kN", "traction_phase_s", "time_to_target_s",
+                                     "distance_to_target_m", "rail_energy_MJ"};
+  for (int a = 1; a <= axles; ++a) header.push_back("utilisation_axle" + std::to_string(a));
+  for (int a = 1; a <= axles; ++a) header.push_back("max_creep_axle" + std::to_string(a));
+  for (int a = 1; a <= axles; ++a) header.push_back("slip_energy_kJ_axle" + std::to_string(a));
+  std::vector<std::vector<std::string>> rows;
+  for (const Variant& v : variants) {
+    const ComparisonFigures& f = v.figures;
+    std::vector<std::string> row = {v.label, fixed(f.mean_tractive_effort_N / 1e3, 1), fixed(f.traction_phase_s, 1),
+                                    fixed(f.time_to_target_s, 2), fixed(f.distance_to_target_m, 1),
+                                    fixed(f.rail_energy_J / 1e6, 2)};
+    for (double u : f.utilisation) row.push_back(fixed(u, 4));
+    for (double c : f.max_creep) row.push_back(fixed(c, 4));
+    for (double e : f.slip_energy_J) row.push_back(fixed(e / 1e3, 1));
+    rows.push_back(row);
+  }
+  std::ofstream csv(base + "_summary.csv");
+  for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
+  csv << "\n";
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << row[i];
+    csv << "\n";
+  }
+  std::ofstream md(base + "_summary.md");
+  md << "# Comparison: " << std::filesystem::path(base).filename().string() << "\n\n";
+  md << "Traction phase: from the first row with notch > 0 until the target speed ("
+     << (std::isfinite(target_kmh) ? fixed(target_kmh, 1) + " km/h" : std::string("none: to the end")) << ").\n"
+     << "Utilisation: mean of μ/μ_max per axle over the traction phase, μ_max at the axle's own live load. "
+     << "Slip energy: ∫F·w dt per axle over the run (wear indicator). Rail energy: ∫F_total·V dt.\n\n";
+  md << "| variant | mean TE [kN] | time to target [s] | distance to target [m] | rail energy [MJ] |\n|---|---|---|---|---|\n";
+  for (const auto& row : rows) md << "| " << row[0] << " | " << row[1] << " | " << row[3] << " | " << row[4] << " | " << row[5] << " |\n";
+  auto perAxle = [&](const char* title, std::size_t first) {
+    md << "\n| " << title << " |";
+    for (int a = 1; a <= axles; ++a) md << " axle " << a << " |";
+    md << "\n|---|";
+    for (int a = 0; a < axles; ++a) md << "---|";
+    md << "\n";
+    for (const auto& row : rows) {
+      md << "| " << row[0] << " |";
+      for (int a = 0; a < axles; ++a) md << " " << row[first + a] << " |";
+      md << "\n";
+    }
+  };
+  perAxle("utilisation μ/μ_max", 6);
+  perAxle("max creep", 6 + axles);
+  perAxle("slip energy [kJ]", 6 + 2 * axles);
+}
+
+int compareCommand(const CompareOptions& options) {
+  std::vector<Variant> variants;
+  std::string stem;
+  try {
+    if (!std::filesystem::exists(options.config)) throw ConfigError(options.config + ": no such config file");
+    variants = parseVariants(options.variants);
+    const std::string text = readFile(options.config);
+    stem = std::filesystem::path(options.config).stem().string();
+    for (Variant& v : variants) {
+      YAML::Node root;
+      try {
+        root = YAML::Load(text);
+      } catch (const YAML::Exception&) {
+        loadScenario(options.config);  // reports the syntax error with its place
+        throw;
+      }
+      root["control"]["configuration"] = v.configuration;
+      root["power_plant"]["drive"] = v.drive;
+      YAML::Emitter out;
+      out << root;
+      try {
+        v.scenario = loadScenarioText(out.c_str(), options.config);
+      } catch (const ConfigError& e) {
+        throw ConfigError("variant " + v.configuration + ":" + v.drive + ": " + e.what());
+      }
+      v.scenario.name = stem + "_" + v.label;
+      v.output = (std::filesystem::path(options.output_dir) / (v.scenario.name + ".h5")).string();
+    }
+  } catch (const ConfigError& e) {
+    std::cerr << "locosim: error: " << e.what() << "\n";
+    return 2;
+  }
+
+  const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : variants.size();
+  std::printf("comparing %zu variants of %s, %zu at a time, on %u cores\n", variants.size(), options.config.c_str(),
+              jobs, std::thread::hardware_concurrency());
+  const auto start = std::chrono::steady_clock::now();
+  auto runVariant = [](Variant& v) {
+    const auto begin = std::chrono::steady_clock::now();
+    try {
+      Hdf5ResultWriter writer(v.output);
+      ComparisonMetrics metrics(writer, v.scenario.target_speed_m_s);
+      runScenario(v.scenario, metrics);
+      v.figures = metrics.figures();
+    } catch (const std::exception& e) {
+      v.error = e.what();
+    }
+    v.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
+  for (std::size_t first = 0; first < variants.size(); first += jobs) {
+    std::vector<std::thread> threads;
+    for (std::size_t i = first; i < std::min(variants.size(), first + jobs); ++i)
+      threads.emplace_back(runVariant, std::ref(variants[i]));
+    for (auto& thread : threads) thread.join();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double sum = 0.0;
+  int failures = 0;
+  for (const Variant& v : variants) {
+    sum += v.wall_s;
+    if (!v.error.empty()) {
+      std::cerr << "locosim: variant " << v.label << " stopped: " << v.error << "\n";
+      ++failures;
+    } else {
+      std::printf("  %-34s %.3f s wall -> %s\n", v.label.c_str(), v.wall_s, v.output.c_str());
+    }
+  }
+  if (failures) return 1;
+  const std::string base = (std::filesystem::path(options.output_dir) / stem).string();
+  writeSummary(base, variants, mpsToKmh(variants.front().scenario.target_speed_m_s));
+  std::printf("all variants in %.3f s wall (sum of the variants' own wall times %.3f s): %s_summary.csv, %s_summary.md\n",
+              wall, sum, base.c_str(), base.c_str());
+  const std::string script = std::string(LOCOSIM_SCRIPTS_DIR) + "/plot_comparison.py";
+  if (options.plot && std::filesystem::exists(script) && std::filesystem::exists("/usr/bin/python3")) {
+    std::string command = "/usr/bin/python3 '" + script + "'";
+    for (const Variant& v : variants) command += " '" + v.output + "'";
+    command += " -o '" + base + "_comparison.png'";
+    if (std::system(command.c_str()) != 0) std::cerr << "locosim: the comparison plot failed (results are complete)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "Run one scenario under several traction-control variants in parallel (one thread each) and\n"
+      "write one HDF5 file per variant, a summary table (CSV and Markdown) and a comparison plot.");
+  compare->add_option("CONFIG", options->config, "scenario config file (model: locomotive)")->required();
+  compare->add_option("--variants", options->variants,
+                      "comma-separated control:drive pairs, control in {locomotive, bogie, axle}, drive in\n"
+                      "{ac_inverter, dc_series_parallel}, e.g. locomotive:dc_series_parallel,bogie:ac_inverter,axle:ac_inverter")
+      ->required();
+  compare->add_option("-o,--output-dir", options->output_dir, "directory for the results (default: results)");
+  compare->add_flag("!--no-plot", options->plot, "do not draw the comparison plot");
+  compare->add_option("-j,--jobs", options->jobs, "variants run at a time (default: all at once, one thread each)")
+      ->check(CLI::Range(1, 64));
+  compare->callback([options, &exit_code]() { exit_code = compareCommand(*options); });
+}
+
+}  // namespace locosim

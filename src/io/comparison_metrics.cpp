@@ -1,0 +1,76 @@
+// locosim — comparison figures (see comparison_metrics.h).
+#include "io/comparison_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace locosim {
+
+void ComparisonMetrics::begin(const ChannelLayout& layout) {
+  auto at = [&](const char* path) {
+    const int channel = layout.find(path);
+    if (channel < 0) throw std::invalid_argument(std::string("a comparison needs the channel ") + path);
+    return layout.offset(channel);
+  };
+  time_ = at("/time");
+  speed_ = at("/vehicle/speed");
+  position_ = at("/vehicle/position");
+  effort_ = at("/vehicle/tractive_effort");
+  notch_ = at("/power_plant/notch");
+  creep_ = at("/axles/creep");
+  mu_ = at("/axles/mu_est");
+  mu_max_ = at("/axles/mu_max");
+  force_ = at("/axles/creep_force");
+  slip_ = at("/axles/slip_velocity");
+  axles_ = layout.channels()[layout.find("/axles/creep")].columns;
+  figures_.utilisation.assign(axles_, 0.0);
+  figures_.max_creep.assign(axles_, 0.0);
+  figures_.slip_energy_J.assign(axles_, 0.0);
+  utilisation_sum_.assign(axles_, 0.0);
+  previous_.assign(layout.rowSize(), 0.0);
+  next_.begin(layout);
+}
+
+void ComparisonMetrics::appendRow(const double* row) {
+  next_.appendRow(row);
+  const double t = row[time_];
+  for (int a = 0; a < axles_; ++a) figures_.max_creep[a] = std::max(figures_.max_creep[a], row[creep_ + a]);
+  if (have_previous_) {
+    const double dt = t - previous_[time_];
+    // Trapezoidal integrals over the step.
+    figures_.rail_energy_J += 0.5 * dt * (row[effort_] * row[speed_] + previous_[effort_] * previous_[speed_]);
+    for (int a = 0; a < axles_; ++a)
+      figures_.slip_energy_J[a] += 0.5 * dt * (row[force_ + a] * row[slip_ + a] + previous_[force_ + a] * previous_[slip_ + a]);
+    if (traction_ && !reached_) {
+      effort_integral_ += 0.5 * dt * (row[effort_] + previous_[effort_]);
+      phase_time_ += dt;
+    }
+  }
+  if (!traction_ && row[notch_] > 0.0) {
+    traction_ = true;
+    phase_start_ = t;
+  }
+  if (traction_ && !reached_) {
+    for (int a = 0; a < axles_; ++a)
+      if (row[mu_max_ + a] > 0.0) utilisation_sum_[a] += row[mu_ + a] / row[mu_max_ + a];
+    ++utilisation_rows_;
+    if (std::isfinite(target_) && row[speed_] >= target_) {
+      reached_ = true;
+      figures_.time_to_target_s = t;
+      figures_.distance_to_target_m = row[position_];
+    }
+  }
+  std::copy(row, row + previous_.size(), previous_.begin());
+  have_previous_ = true;
+}
+
+ComparisonFigures ComparisonMetrics::figures() const {
+  ComparisonFigures out = figures_;
+  out.traction_phase_s = phase_time_;
+  out.mean_tractive_effort_N = phase_time_ > 0.0 ? effort_integral_ / phase_time_ : 0.0;
+  for (int a = 0; a < axles_; ++a) out.utilisation[a] = utilisation_rows_ ? utilisation_sum_[a] / utilisation_rows_ : 0.0;
+  return out;
+}
+
+}  // namespace locosim

@@ -1,0 +1,61 @@
+// locosim — the figures a traction-control comparison reports, gathered while a run writes.
+// Owns: a ResultSink decorator that passes every row on to another sink (the HDF5 file) and
+// accumulates, per variant: mean total tractive effort over the traction phase (from the
+// first row with notch > 0 until the target speed is reached, or the end), time and distance
+// to the target speed, per-axle mean adhesion utilisation μ/μ_max at its live load over the
+// traction phase, per-axle maximum creep, per-axle slip energy ∫F·w dt (a wear indicator) and
+// the energy at the rail ∫F_total·V dt. Needs the common traction channels.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "io/result_sink.h"
+
+namespace locosim {
+
+struct ComparisonFigures {
+  double mean_tractive_effort_N = 0.0;
+  double traction_phase_s = 0.0;
+  double time_to_target_s = std::numeric_limits<double>::quiet_NaN();
+  double distance_to_target_m = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> utilisation;       ///< per axle [-]
+  std::vector<double> max_creep;         ///< per axle [-]
+  std::vector<double> slip_energy_J;     ///< per axle [J]
+  double rail_energy_J = 0.0;
+};
+
+class ComparisonMetrics : public ResultSink {
+ public:
+  /// `target_speed_m_s` may be NaN (no target: the traction phase runs to the end).
+  ComparisonMetrics(ResultSink& next, double target_speed_m_s) : next_(next), target_(target_speed_m_s) {}
+
+  void begin(const ChannelLayout& layout) override;
+  void appendRow(const double* row) override;
+  void setAttribute(const std::string& group, const std::string& name, const std::string& value) override {
+    next_.setAttribute(group, name, value);
+  }
+  void setAttribute(const std::string& group, const std::string& name, const std::vector<double>& value,
+                    const std::string& unit) override {
+    next_.setAttribute(group, name, value, unit);
+  }
+  void commit() override { next_.commit(); }
+
+  /// The figures so far (final after the run).
+  ComparisonFigures figures() const;
+
+ private:
+  ResultSink& next_;
+  double target_;
+  int axles_ = 0;
+  int time_ = 0, speed_ = 0, position_ = 0, effort_ = 0, notch_ = 0, creep_ = 0, mu_ = 0, mu_max_ = 0, force_ = 0, slip_ = 0;
+  bool have_previous_ = false, traction_ = false, reached_ = false;
+  std::vector<double> previous_;
+  double effort_integral_ = 0.0, phase_time_ = 0.0, phase_start_ = 0.0;
+  std::vector<double> utilisation_sum_;
+  long long utilisation_rows_ = 0;
+  ComparisonFigures figures_;
+};
+
+}  // namespace locosim
