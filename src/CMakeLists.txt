@@ -23,6 +23,7 @@ add_library(locosim_lib STATIC
   powertrain/notch_schedule.cpp
   powertrain/power_plant.cpp
   powertrain/tractive_effort.cpp
+  studies/adhesion_curve_study.cpp
   vehicle/train_resistance.cpp
 )
 set_target_properties(locosim_lib PROPERTIES OUTPUT_NAME locosim)
@@ -42,6 +43,8 @@ add_executable(locosim
   cli/run_command.cpp
   cli/curve_command.cpp
   cli/compare_command.cpp
+  cli/study_command.cpp
+  cli/plot_script.cpp
   cli/progress_bar.cpp
 )
 target_link_libraries(locosim PRIVATE locosim_lib CLI11::CLI11)

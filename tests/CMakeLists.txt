@@ -21,6 +21,7 @@ add_executable(locosim_tests
   powertrain/power_plant_test.cpp
   powertrain/dc_drive_test.cpp
   vehicle/train_resistance_test.cpp
+  studies/adhesion_curve_study_test.cpp
 )
 target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(locosim_tests PRIVATE LOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

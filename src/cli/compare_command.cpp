@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/plot_script.h"
 #include "control/traction_controller.h"
 #include "core/errors.h"
 #include "core/scenario_runner.h"
@@ -30,10 +31,6 @@
 #include "io/comparison_metrics.h"
 #include "io/hdf5_result_writer.h"
 #include "io/scenario_loader.h"
-
-#ifndef LOCOSIM_SCRIPTS_DIR
-#define LOCOSIM_SCRIPTS_DIR ""
-#endif
 
 namespace locosim {
 namespace {
@@ -214,12 +211,12 @@ int compareCommand(const CompareOptions& options) {
   writeSummary(base, variants, mpsToKmh(variants.front().scenario.target_speed_m_s));
   std::printf("all variants in %.3f s wall (sum of the variants' own wall times %.3f s): %s_summary.csv, %s_summary.md\n",
               wall, sum, base.c_str(), base.c_str());
-  const std::string script = std::string(LOCOSIM_SCRIPTS_DIR) + "/plot_comparison.py";
-  if (options.plot && std::filesystem::exists(script) && std::filesystem::exists("/usr/bin/python3")) {
-    std::string command = "/usr/bin/python3 '" + script + "'";
-    for (const Variant& v : variants) command += " '" + v.output + "'";
-    command += " -o '" + base + "_comparison.png'";
-    if (std::system(command.c_str()) != 0) std::cerr << "locosim: the comparison plot failed (results are complete)\n";
+  if (options.plot && plotScriptAvailable("plot_comparison.py")) {
+    std::vector<std::string> arguments;
+    for (const Variant& v : variants) arguments.push_back(v.output);
+    arguments.insert(arguments.end(), {"-o", base + "_comparison.png"});
+    if (!runPlotScript("plot_comparison.py", arguments))
+      std::cerr << "locosim: the comparison plot failed (results are complete)\n";
   }
   return 0;
 }

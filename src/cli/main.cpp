@@ -1,11 +1,12 @@
 // locosim — the command-line entry point.
-// Owns: the `locosim` command and its subcommands (run, curve, compare). Each subcommand lives in
+// Owns: the `locosim` command and its subcommands (run, curve, compare, study). Each subcommand lives in
 // its own file and sets the exit code.
 #include <CLI/CLI.hpp>
 
 #include "cli/compare_command.h"
 #include "cli/curve_command.h"
 #include "cli/run_command.h"
+#include "cli/study_command.h"
 #include "core/scenario_runner.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   locosim::addRunCommand(app, exit_code);
   locosim::addCurveCommand(app, exit_code);
   locosim::addCompareCommand(app, exit_code);
+  locosim::addStudyCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""locosim — plot the adhesion-curve study (SPEC Fig 6.4) from its CSV.
+
+Owns: drawing the tractive effort of one three-axle bogie against the creep of its
+reference axle for DC locomotive control, AC bogie control and AC individual-axle
+control (the CSV `locosim study configs/fig64_adhesion_curves.yaml` writes), with each
+curve's peak marked, and the DC axles' own creeps in a second panel. What it shares
+with the other scripts (errors, atomic PNG output) is in locosim_plotting.py.
+
+Usage: scripts/plot_adhesion_study.py STUDY.csv [-o OUT.png] [--title TEXT]
+
+Exit status: 0 on success (the PNG path is printed), 2 on a missing or malformed CSV.
+"""
+
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (backend must be chosen first)
+import numpy as np  # noqa: E402
+
+import locosim_plotting as lp  # noqa: E402
+
+CURVES = [("dc_locomotive_kN", "DC, locomotive control", "tab:red"),
+          ("ac_bogie_kN", "AC, bogie control", "tab:blue"),
+          ("ac_individual_kN", "AC, individual-axle control", "tab:green")]
+
+
+def read_csv(path):
+    if not os.path.isfile(path):
+        raise lp.ResultError(f"{path}: no such file")
+    try:
+        data = np.genfromtxt(path, delimiter=",", names=True)
+    except ValueError as exc:
+        raise lp.ResultError(f"{path}: not a study CSV ({exc})")
+    needed = ["reference_creep"] + [c[0] for c in CURVES] + ["dc_creep_axle1", "dc_creep_axle2", "dc_creep_axle3"]
+    missing = [n for n in needed if data.dtype.names is None or n not in data.dtype.names]
+    if missing:
+        raise lp.ResultError(f"{path}: missing column(s) {', '.join(missing)}")
+    return data
+
+
+def draw(data, title):
+    fig, (ax, ax_creep) = plt.subplots(1, 2, figsize=(14, 6), gridspec_kw={"width_ratios": [3, 2]})
+    s = data["reference_creep"]
+    for column, label, colour in CURVES:
+        y = data[column]
+        ax.plot(s, y, color=colour, lw=2, label=label)
+        k = int(np.argmax(y))
+        ax.plot(s[k], y[k], "o", color=colour)
+        ax.annotate(f"{y[k]:.1f} kN at {s[k]:.3f}", (s[k], y[k]), textcoords="offset points", xytext=(6, 6),
+                    color=colour, fontsize=9)
+    ax.set_xlabel("creep of the reference (lightest) axle [1]")
+    ax.set_ylabel("tractive effort of the bogie [kN]")
+    ax.set_title("Bogie tractive effort against creep")
+    ax.grid(alpha=0.3)
+    ax.set_ylim(bottom=0)
+    ax.legend(loc="lower right")
+    for k, colour in enumerate(["tab:red", "tab:orange", "tab:olive"]):
+        ax_creep.plot(s, data[f"dc_creep_axle{k + 1}"], color=colour, label=f"axle {k + 1}")
+    ax_creep.set_xlabel("creep of the reference axle [1]")
+    ax_creep.set_ylabel("axle creep under DC locomotive control [1]")
+    ax_creep.set_title("DC: each series motor finds its own creep")
+    ax_creep.grid(alpha=0.3)
+    ax_creep.legend(loc="upper left")
+    fig.suptitle(title or "Adhesion-curve study")
+    fig.tight_layout()
+    return fig
+
+
+def main():
+    parser = argparse.ArgumentParser(description="Plot the Fig 6.4 adhesion-curve study from its CSV.")
+    parser.add_argument("file", metavar="STUDY.csv", help="CSV written by `locosim study`")
+    parser.add_argument("-o", "--output", metavar="OUT.png", help="PNG to write (default: STUDY.png)")
+    parser.add_argument("--title", default="", help="figure title")
+    args = parser.parse_args()
+
+    def plot():
+        data = read_csv(args.file)
+        out_path = args.output or os.path.splitext(args.file)[0] + ".png"
+        lp.check_output_dir(out_path)
+        lp.save_atomically(draw(data, args.title), out_path)
+        return out_path
+
+    return lp.run(os.path.basename(sys.argv[0]), plot)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

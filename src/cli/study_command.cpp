@@ -1,0 +1,88 @@
+// locosim — `locosim study CONFIG [-o DIR]`.
+// Owns: running a study config (`study: adhesion_curves`), writing its CSV (one row per
+// reference creep: creep, bogie tractive effort under DC locomotive, AC bogie and AC
+// individual control [kN], the DC axles' creeps and generator voltage), printing the peak of
+// each curve, and drawing the figure with scripts/plot_adhesion_study.py when available.
+// The CSV is written under a temporary name and renamed when complete. Exit 0, or 2 for bad input.
+#include "cli/study_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/plot_script.h"
+#include "core/errors.h"
+#include "studies/adhesion_curve_study.h"
+
+namespace locosim {
+namespace {
+
+struct StudyOptions {
+  std::string config;
+  std::string output_dir = "results";
+  bool plot = true;
+};
+
+int studyCommand(const StudyOptions& options) {
+  AdhesionCurveStudy study;
+  try {
+    study = loadAdhesionCurveStudy(options.config);
+  } catch (const ConfigError& e) {
+    std::cerr << "locosim: error: " << e.what() << "\n";
+    return 2;
+  }
+  const std::vector<AdhesionCurvePoint> points = runAdhesionCurveStudy(study);
+  std::filesystem::create_directories(options.output_dir);
+  const std::string csv = (std::filesystem::path(options.output_dir) / (study.name + ".csv")).string();
+  {
+    std::ofstream out(csv + ".partial");
+    out << "reference_creep,dc_locomotive_kN,ac_bogie_kN,ac_individual_kN,dc_creep_axle1,dc_creep_axle2,dc_creep_axle3,"
+           "dc_voltage_V\n";
+    for (const AdhesionCurvePoint& p : points) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.2f\n", p.reference_creep,
+                    p.dc_locomotive_N / 1e3, p.ac_bogie_N / 1e3, p.ac_individual_N / 1e3, p.dc_creep[0], p.dc_creep[1],
+                    p.dc_creep[2], p.dc_voltage_V);
+      out << line;
+    }
+  }
+  std::filesystem::rename(csv + ".partial", csv);
+  auto peak = [&](double AdhesionCurvePoint::*member, const char* label) {
+    const auto best = std::max_element(points.begin(), points.end(),
+                                       [&](const auto& a, const auto& b) { return a.*member < b.*member; });
+    const double last = points.back().*member;
+    std::printf("  %-22s peak %.1f kN at reference creep %.3f; at %.3f: %.1f kN (%+.1f %% from the peak)\n", label,
+                (*best).*member / 1e3, best->reference_creep, points.back().reference_creep, last / 1e3,
+                100.0 * (last / ((*best).*member) - 1.0));
+  };
+  std::printf("%s: one bogie, axle loads %.1f / %.1f / %.1f kN, %.1f km/h, %s rail -> %s\n", study.name.c_str(),
+              study.axle_loads_N[0] / 1e3, study.axle_loads_N[1] / 1e3, study.axle_loads_N[2] / 1e3, study.speed_m_s * 3.6,
+              study.condition.c_str(), csv.c_str());
+  peak(&AdhesionCurvePoint::dc_locomotive_N, "DC locomotive control");
+  peak(&AdhesionCurvePoint::ac_bogie_N, "AC bogie control");
+  peak(&AdhesionCurvePoint::ac_individual_N, "AC individual control");
+  if (options.plot && plotScriptAvailable("plot_adhesion_study.py")) {
+    const std::string png = (std::filesystem::path(options.output_dir) / (study.name + ".png")).string();
+    if (!runPlotScript("plot_adhesion_study.py", {csv, "-o", png, "--title", study.description}))
+      std::cerr << "locosim: the study plot failed (the CSV is complete)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addStudyCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<StudyOptions>();
+  CLI::App* study = app.add_subcommand(
+      "study", "Run a quasi-static study config (study: adhesion_curves reproduces Fig 6.4: tractive effort\n"
+               "of one bogie against creep for DC locomotive, AC bogie and AC individual-axle control).");
+  study->add_option("CONFIG", options->config, "study config file, e.g. configs/fig64_adhesion_curves.yaml")->required();
+  study->add_option("-o,--output-dir", options->output_dir, "directory for the CSV and PNG (default: results)");
+  study->add_flag("!--no-plot", options->plot, "do not draw the figure");
+  study->callback([options, &exit_code]() { exit_code = studyCommand(*options); });
+}
+
+}  // namespace locosim

@@ -1,0 +1,65 @@
+// Tests of the Fig 6.4 adhesion-curve study: the DC operating points satisfy the motor and
+// adhesion balance, and the three curves have the shapes SPEC §2 describes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "powertrain/dc_series_motor.h"
+#include "studies/adhesion_curve_study.h"
+
+namespace locosim {
+namespace {
+
+const std::string kStudy = std::string(LOCOSIM_SOURCE_DIR) + "/configs/fig64_adhesion_curves.yaml";
+
+double axleForce(const AdhesionCurveStudy& st, double load, double creep) {
+  return 2.0 * polachCreepForce(0.5 * load, creep, creep * st.speed_m_s, st.patch, st.friction);
+}
+
+TEST(AdhesionCurveStudy, DcOperatingPointsBalanceMotorAndAdhesionTorque) {
+  const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
+  const DcSeriesMotor motor(st.motor);
+  const auto points = runAdhesionCurveStudy(st);
+  for (std::size_t k = 10; k < points.size(); k += 25) {
+    const auto& p = points[k];
+    for (int a = 0; a < 3; ++a) {
+      const double omega = st.speed_m_s * (1.0 + p.dc_creep[a]) / st.wheel_radius_m;
+      const double motor_torque = motor.torque(motor.current(p.dc_voltage_V, omega));
+      const double adhesion_torque = axleForce(st, st.axle_loads_N[a], p.dc_creep[a]) * st.wheel_radius_m;
+      EXPECT_NEAR(motor_torque, adhesion_torque, 1e-3 * adhesion_torque) << "axle " << a + 1 << " at s_ref " << p.reference_creep;
+    }
+    // Heavier axles run at less creep on the same voltage.
+    EXPECT_GE(p.dc_creep[0], p.dc_creep[1]);
+    EXPECT_GE(p.dc_creep[1], p.dc_creep[2]);
+  }
+}
+
+TEST(AdhesionCurveStudy, CurvesHaveTheShapesOfFig64) {
+  const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
+  const auto points = runAdhesionCurveStudy(st);
+  auto peakOf = [&](double AdhesionCurvePoint::*m) {
+    return std::max_element(points.begin(), points.end(), [&](const auto& a, const auto& b) { return a.*m < b.*m; });
+  };
+  const auto dc = peakOf(&AdhesionCurvePoint::dc_locomotive_N);
+  const auto bogie = peakOf(&AdhesionCurvePoint::ac_bogie_N);
+  const auto individual = peakOf(&AdhesionCurvePoint::ac_individual_N);
+  std::printf("[fig 6.4] peaks: DC %.1f kN at %.3f, AC bogie %.1f kN at %.3f, AC individual %.1f kN at %.3f\n",
+              dc->dc_locomotive_N / 1e3, dc->reference_creep, bogie->ac_bogie_N / 1e3, bogie->reference_creep,
+              individual->ac_individual_N / 1e3, individual->reference_creep);
+  // AC individual control reaches the highest effort: each axle at its own optimum.
+  EXPECT_GE(individual->ac_individual_N, dc->dc_locomotive_N);
+  EXPECT_GE(individual->ac_individual_N, bogie->ac_bogie_N);
+  // AC bogie control is three times the lightest axle: a plateau (within 2 %) around its peak.
+  double lo = 1e12, hi = 0.0;
+  for (const auto& p : points)
+    if (p.reference_creep >= 0.04 && p.reference_creep <= 0.09) { lo = std::min(lo, p.ac_bogie_N); hi = std::max(hi, p.ac_bogie_N); }
+  EXPECT_LT((hi - lo) / hi, 0.02);
+  // The DC curve falls after its peak.
+  EXPECT_LT(points.back().dc_locomotive_N, 0.9 * dc->dc_locomotive_N);
+  EXPECT_GT(points.back().reference_creep, dc->reference_creep);
+}
+
+}  // namespace
+}  // namespace locosim
