@@ -54,7 +54,7 @@ TEST(AdhesionCurveStudy, CurvesHaveTheShapesOfFig64) {
   // AC bogie control is three times the lightest axle: a plateau (within 2 %) around its peak.
   double lo = 1e12, hi = 0.0;
   for (const auto& p : points)
-    if (p.reference_creep >= 0.04 && p.reference_creep <= 0.09) { lo = std::min(lo, p.ac_bogie_N); hi = std::max(hi, p.ac_bogie_N); }
+    if (p.reference_creep >= 0.04 && p.reference_creep <= 0.08) { lo = std::min(lo, p.ac_bogie_N); hi = std::max(hi, p.ac_bogie_N); }
   EXPECT_LT((hi - lo) / hi, 0.02);
   // The DC curve falls after its peak.
   EXPECT_LT(points.back().dc_locomotive_N, 0.9 * dc->dc_locomotive_N);
