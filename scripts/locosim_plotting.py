@@ -139,6 +139,28 @@ def finish_time_panel(ax, data, title, ylabel, legend_loc, **legend):
     ax.legend(loc=legend_loc, fontsize=8, **legend)
 
 
+def require_full_model(h5, path, groups, consequence):
+    """ResultError unless the file has the given groups of the full locomotive model.
+
+    `consequence` ends the message, e.g. "so it holds no wheel loads or axle positions".
+    """
+    missing = [g for g in groups if g not in h5 or not isinstance(h5[g], h5py.Group)]
+    if missing:
+        model = text(h5.attrs.get("model", "unknown"))
+        names = " or ".join(f"/{g}" for g in missing)
+        raise ResultError(
+            f"{path}: not a result of the full locomotive model (model: locomotive); "
+            f"this file was written by model '{model}' and has no {names} group, {consequence}")
+
+
+def series_length(data, path):
+    """The number of rows of /time; ResultError if it is empty or not 1-D."""
+    n = np.asarray(data["time"]).shape[0] if np.ndim(data["time"]) == 1 else 0
+    if n == 0:
+        raise ResultError(f"{path}: dataset /time is empty or not 1-D")
+    return n
+
+
 # --------------------------------------------------------------------------- output
 
 

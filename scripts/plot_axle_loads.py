@@ -18,7 +18,6 @@ locomotive model (`model: locomotive`).
 
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -73,26 +72,13 @@ def _model_attr(group, path, name, expected_units):
         raise lp.ResultError(f"{path}: attribute /model@{name} is not numeric") from exc
 
 
-def _check_full_model(h5, path):
-    """Files of the single-wheelset model have no /wheels and no /model group."""
-    missing = [g for g in ("wheels", "model") if g not in h5 or not isinstance(h5[g], h5py.Group)]
-    if missing:
-        model = lp.text(h5.attrs.get("model", "unknown"))
-        groups = " or ".join(f"/{g}" for g in missing)
-        raise lp.ResultError(
-            f"{path}: not a result of the full locomotive model (model: locomotive); "
-            f"this file was written by model '{model}' and has no {groups} group, "
-            "so it holds no wheel loads or axle positions")
-
-
 def load_results(path):
     """Reads the channels the figure needs; raises ResultError with a clear message."""
     with lp.open_result(path) as h5:
-        _check_full_model(h5, path)
+        lp.require_full_model(h5, path, ("wheels", "model"),
+                              "so it holds no wheel loads or axle positions")
         data = lp.read_datasets(h5, path, SERIES)
-        n = np.asarray(data["time"]).shape[0] if np.ndim(data["time"]) == 1 else 0
-        if n == 0:
-            raise lp.ResultError(f"{path}: dataset /time is empty or not 1-D")
+        n = lp.series_length(data, path)
         lp.flatten_series(data, path, SERIES, n)
 
         model = h5["model"]

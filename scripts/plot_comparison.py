@@ -22,7 +22,6 @@ import argparse
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -68,24 +67,13 @@ SEPARATORS = "_- ."
 # --------------------------------------------------------------------------- reading
 
 
-def _check_full_model(h5, path):
-    """The single-wheelset model writes no /model group and 1-D per-axle datasets."""
-    if "model" not in h5 or not isinstance(h5["model"], h5py.Group):
-        model = lp.text(h5.attrs.get("model", "unknown"))
-        raise lp.ResultError(
-            f"{path}: not a result of the full locomotive model (model: locomotive); "
-            f"this file was written by model '{model}' and has no /model group, so its "
-            "/axles datasets do not hold the six axles of the locomotive")
-
-
 def load_variant(path):
     """Reads the channels one variant contributes; raises ResultError with a clear message."""
     with lp.open_result(path) as h5:
-        _check_full_model(h5, path)
+        lp.require_full_model(h5, path, ("model",),
+                              "so its /axles datasets do not hold the six axles of the locomotive")
         data = lp.read_datasets(h5, path, SERIES)
-        n = np.asarray(data["time"]).shape[0] if np.ndim(data["time"]) == 1 else 0
-        if n == 0:
-            raise lp.ResultError(f"{path}: dataset /time is empty or not 1-D")
+        n = lp.series_length(data, path)
         lp.flatten_series(data, path, SERIES, n)
         data["friction/condition"] = data["friction/condition"].astype(int)
 

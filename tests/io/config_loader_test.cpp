@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "support/scenario_runs.h"
 #include "core/units.h"
 #include "io/scenario_loader.h"
 
@@ -17,12 +18,7 @@ namespace {
 const std::string kCase1 = std::string(LOCOSIM_SOURCE_DIR) + "/configs/case1_constant_speed.yaml";
 const std::string kCase2 = std::string(LOCOSIM_SOURCE_DIR) + "/configs/case2_acceleration.yaml";
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::readFile;
 
 /// `text` with the first occurrence of `from` replaced by `to` (the test fails if absent).
 std::string replaced(std::string text, const std::string& from, const std::string& to) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "support/scenario_runs.h"
 #include "model/locomotive_description.h"
 
 namespace locosim {
@@ -15,12 +16,7 @@ namespace {
 
 const std::string kModels = std::string(LOCOSIM_SOURCE_DIR) + "/models/";
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::readFile;
 
 /// Writes a copy of the default model with one replacement in the YAML (`yaml_from` → `yaml_to`)
 /// or in the URDF, and returns the error message of loading it ("" if it loads).

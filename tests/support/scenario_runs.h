@@ -1,6 +1,8 @@
 // Test support: the shipped configs and a run into memory.
 #pragma once
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/scenario_runner.h"
@@ -10,6 +12,14 @@ namespace locosim::test {
 
 /// configs/ of the source tree, with a trailing slash.
 inline const std::string kConfigs = std::string(LOCOSIM_SOURCE_DIR) + "/configs/";
+
+/// The whole text of a file ("" if it cannot be read).
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 /// Runs `scenario` to the end and returns every row.
 inline MemoryResults runInMemory(const Scenario& scenario) {
