@@ -63,6 +63,7 @@ control:
   ki_Nm_per_s: 1.0e7           # K_I [N m per unit creep per s]
   configuration: axle          # locomotive | bogie | axle (compare switches it)
   reference_axle: fastest      # detection block of locomotive and bogie control
+  redistribute_torque: true    # torque the slipping groups give up goes to the others
   creep_target:
     type: per_condition
     values: {dry: 0.07, wet: 0.15}

@@ -10,8 +10,11 @@
 namespace locosim {
 
 GroupSlipControl::GroupSlipControl(std::vector<std::vector<int>> groups, const PiGains& gains, double sample_period_s,
-                                   ReferenceAxleDetector detector)
-    : groups_(std::move(groups)), pi_(groups_.size(), PiSlipController(gains, sample_period_s)), detector_(detector) {}
+                                   ReferenceAxleDetector detector, bool redistribute)
+    : groups_(std::move(groups)),
+      pi_(groups_.size(), PiSlipController(gains, sample_period_s)),
+      detector_(detector),
+      redistribute_(redistribute) {}
 
 void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
   std::array<double, kLocomotiveAxles> creep{};
@@ -40,6 +43,18 @@ void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
     }
     out.reference_axle[c] = choice.axle;
   }
+  out.redistribution_Nm.fill(0.0);
+  if (redistribute_) {
+    double taken = 0.0;
+    int receivers = 0;
+    for (int a = 0; a < kLocomotiveAxles; ++a) {
+      taken -= out.reduction_Nm[a];
+      if (!out.active[a]) ++receivers;
+    }
+    if (receivers > 0 && taken > 0.0)
+      for (int a = 0; a < kLocomotiveAxles; ++a)
+        if (!out.active[a]) out.redistribution_Nm[a] = taken / receivers;
+  }
 }
 
 namespace {
@@ -60,12 +75,13 @@ const std::map<std::string, Factory>& factories() {
 std::string tractionControlNames() { return "locomotive, bogie, axle"; }
 
 std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,
-                                                           double sample_period_s, const ReferenceAxleDetector& detector) {
+                                                           double sample_period_s, const ReferenceAxleDetector& detector,
+                                                           bool redistribute) {
   const auto found = factories().find(name);
   if (found == factories().end())
     throw std::invalid_argument("unknown traction control configuration '" + name + "'; valid are: " +
                                 tractionControlNames());
-  return std::make_unique<GroupSlipControl>(found->second(), gains, sample_period_s, detector);
+  return std::make_unique<GroupSlipControl>(found->second(), gains, sample_period_s, detector, redistribute);
 }
 
 }  // namespace locosim

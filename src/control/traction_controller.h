@@ -31,6 +31,7 @@ struct ControlInputs {
 
 struct ControlOutputs {
   std::array<double, kLocomotiveAxles> reduction_Nm{};      ///< ΔT ≤ 0 for each axle's motor
+  std::array<double, kLocomotiveAxles> redistribution_Nm{}; ///< ≥ 0: share of the others' reductions
   std::array<bool, kLocomotiveAxles> active{};              ///< its controller is reducing torque
   std::vector<int> reference_axle;                          ///< per controller, 1-based; 0 = mean
 };
@@ -52,8 +53,11 @@ class TractionController {
 /// The three named configurations are this with 1, 2 or 6 groups.
 class GroupSlipControl : public TractionController {
  public:
+  /// With `redistribute`, the torque the active controllers take away is shared out equally
+  /// among the axles of the groups that are not slipping, so the locomotive keeps its total
+  /// effort as long as some axles have adhesion to spare (torque redistribution).
   GroupSlipControl(std::vector<std::vector<int>> groups, const PiGains& gains, double sample_period_s,
-                   ReferenceAxleDetector detector);
+                   ReferenceAxleDetector detector, bool redistribute = false);
   int controllers() const override { return static_cast<int>(groups_.size()); }
   const std::vector<std::vector<int>>& groups() const override { return groups_; }
   void update(const ControlInputs& in, ControlOutputs& out) override;
@@ -63,6 +67,7 @@ class GroupSlipControl : public TractionController {
   std::vector<std::vector<int>> groups_;
   std::vector<PiSlipController> pi_;
   ReferenceAxleDetector detector_;
+  bool redistribute_ = false;
 };
 
 /// The valid configuration names, "locomotive, bogie, axle".
@@ -70,6 +75,7 @@ std::string tractionControlNames();
 /// Builds the configuration `name`; std::invalid_argument (listing the valid names) for an
 /// unknown one. `detector` is ignored by `axle`.
 std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,
-                                                           double sample_period_s, const ReferenceAxleDetector& detector);
+                                                           double sample_period_s, const ReferenceAxleDetector& detector,
+                                                           bool redistribute = false);
 
 }  // namespace locosim

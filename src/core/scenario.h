@@ -48,6 +48,7 @@ struct ControlSettings {
   CreepTarget creep_target;
   std::string configuration = "axle";  ///< locomotive | bogie | axle (full model)
   ReferenceAxleDetector reference_axle;  ///< detection block of locomotive and bogie control
+  bool redistribute_torque = false;      ///< share slipping groups' reductions among the others
 };
 
 struct Scenario {

@@ -193,6 +193,7 @@ void readControl(const ConfigNode& node, Scenario& sc) {
   c.configuration = node.choice("configuration", "axle", {"locomotive", "bogie", "axle"});
   if (!sc.locomotive && c.configuration != "axle")
     node.fail("configuration", "needs model: locomotive; the single-wheelset model has one axle (use axle)");
+  c.redistribute_torque = node.boolean("redistribute_torque", false);
   const std::string reference = node.text("reference_axle", "fastest");
   try {
     c.reference_axle = ReferenceAxleDetector::parse(reference);

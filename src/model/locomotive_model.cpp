@@ -33,10 +33,12 @@ std::string number(double value) {
 
 /// The channels only the full model has.
 struct LocomotiveChannels {
-  int wheel_load, wheel_force, coupler, substeps, reference_axle;
+  int wheel_load, wheel_force, coupler, substeps, reference_axle, redistribution;
   std::array<int, 3> body_x{}, body_z{}, body_pitch{};
 
   LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers) {
+    redistribution = l.add({"/control/torque_redistribution", kAxles, "N*m",
+                            "torque added to a non-slipping axle from the others' reductions (redistribute_torque)"});
     reference_axle = l.add({"/control/reference_axle", controllers, "1",
                             "axle (1…6) each controller regulates, chosen by the detection block; 0 = group mean",
                             ChannelType::Int32});
@@ -117,7 +119,8 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   // ---- traction control: locomotive, bogie or axle configuration -------------------------
   const std::unique_ptr<TractionController> control = makeTractionController(
-      sc.control.configuration, sc.control.gains, sim.controlPeriod_s(), sc.control.reference_axle);
+      sc.control.configuration, sc.control.gains, sim.controlPeriod_s(), sc.control.reference_axle,
+      sc.control.redistribute_torque);
   ControlOutputs control_out;
   control_out.reference_axle.assign(control->controllers(), 0);
 
@@ -153,7 +156,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   double notch = 0.0, effort_demand = 0.0;
   bool power_limited = false;
-  std::array<double, kAxles> creep_target{}, command{}, reduction{}, torque_start{}, torque_end{}, applied{};
+  std::array<double, kAxles> creep_target{}, command{}, reduction{}, redistribution{}, torque_start{}, torque_end{}, applied{};
   std::array<double, kAxles> reference_start{};
   std::array<double, LocomotiveForces::kControllerStateSize> controller_state{};  // mirrored into the State
 
@@ -249,6 +252,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     }
     row[lc.coupler] = contact->couplerForce_N();
     for (int c = 0; c < control->controllers(); ++c) row[lc.reference_axle + c] = control_out.reference_axle[c];
+    for (int a = 0; a < kAxles; ++a) row[lc.redistribution + a] = redistribution[a];
     row[lc.substeps] = substeps;
     for (int b = 0; b < 3; ++b) {
       const Vec3& p = bodies[b].getBodyOriginLocation(state);
@@ -322,7 +326,8 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       if (sc.control.enabled) control->update(in, control_out);
       for (int a = 0; a < kAxles; ++a) {
         reduction[a] = control_out.reduction_Nm[a];
-        command[a] = plant.limitTorque(plant.referenceTorque() + reduction[a]);
+        redistribution[a] = control_out.redistribution_Nm[a];
+        command[a] = plant.limitTorque(plant.referenceTorque() + reduction[a] + redistribution[a]);
       }
     }
     for (int a = 0; a < kAxles; ++a) reference_start[a] = plant.referenceTorque();

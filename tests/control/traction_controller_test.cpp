@@ -98,5 +98,23 @@ TEST(TractionController, AxleControlActsOnEachSlippingAxleAlone) {
   for (int a : {1, 2, 4, 5}) EXPECT_EQ(out.reduction_Nm[a], 0.0);
 }
 
+TEST(TractionController, RedistributionSharesTheReductionsAmongNonSlippingAxles) {
+  auto control = makeTractionController("axle", kGains, kDt, ReferenceAxleDetector(), /*redistribute=*/true);
+  ControlOutputs out;
+  control->update(inputsWithCreep({0.08, 0.05, 0.03, 0.10, 0.01, 0.02}), out);
+  const double taken = -(out.reduction_Nm[0] + out.reduction_Nm[3]);
+  ASSERT_GT(taken, 0.0);
+  for (int a : {0, 3}) EXPECT_EQ(out.redistribution_Nm[a], 0.0) << "slipping axles get nothing back";
+  double given = 0.0;
+  for (int a : {1, 2, 4, 5}) {
+    EXPECT_NEAR(out.redistribution_Nm[a], taken / 4.0, 1e-9);
+    given += out.redistribution_Nm[a];
+  }
+  EXPECT_NEAR(given, taken, 1e-9) << "the total torque is kept";
+  auto plain = makeTractionController("axle", kGains, kDt, ReferenceAxleDetector());
+  plain->update(inputsWithCreep({0.08, 0.05, 0.03, 0.10, 0.01, 0.02}), out);
+  for (double r : out.redistribution_Nm) EXPECT_EQ(r, 0.0);
+}
+
 }  // namespace
 }  // namespace locosim

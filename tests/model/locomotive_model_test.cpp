@@ -208,3 +208,71 @@ TEST(LocomotiveModel, NonFiniteStateStopsWithTimeAndSignal) {
 
 }  // namespace
 }  // namespace locosim
+
+namespace locosim {
+namespace {
+
+/// The acceleration comparison's dry part (10 km/h start, 30 s, before the wet section at
+/// 150 m) under one control variant.
+MemoryResults comparisonVariant(const std::string& configuration, const std::string& drive) {
+  std::string text = test::readFile(kConfigs + "acceleration_comparison.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  };
+  replace("  configuration: axle ", "  configuration: " + configuration + " ");
+  replace("  drive: ac_inverter ", "  drive: " + drive + " ");
+  replace("  duration_s: 120.0 ", "  duration_s: 30.0 ");
+  return runInMemory(loadScenarioText(text, kConfigs + "acceleration_comparison.yaml"));
+}
+
+TEST(LocomotiveModel, ControlConfigurationsInTheDryPartOfTheAccelerationComparison) {
+  struct Variant { const char* configuration; const char* drive; } variants[] = {
+      {"locomotive", "dc_series_parallel"}, {"bogie", "ac_inverter"}, {"axle", "ac_inverter"}};
+  std::vector<double> mean_effort;
+  for (const Variant& v : variants) {
+    const MemoryResults r = comparisonVariant(v.configuration, v.drive);
+    const auto t = r.series("/time"), effort = r.series("/vehicle/tractive_effort");
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) if (t[i] >= 2.0) { sum += effort[i]; ++n; }
+    mean_effort.push_back(sum / n);
+    const int controllers = r.layout().channels()[r.layout().find("/control/reference_axle")].columns;
+    std::printf("[comparison, dry 2–30 s] %s:%s mean tractive effort %.1f kN;", v.configuration, v.drive, sum / n / 1e3);
+    for (int a = 0; a < 6; ++a) {
+      const auto creep = r.series("/axles/creep", a), target = r.series("/axles/creep_target", a);
+      const auto mu = r.series("/axles/mu_est", a), mu_max = r.series("/axles/mu_max", a);
+      double err = 0.0, excess = 0.0, util = 0.0;
+      int m = 0;
+      for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= 10.0) {
+          err += std::fabs(creep[i] - target[i]) / target[i];
+          excess = std::max(excess, (creep[i] - target[i]) / target[i]);
+          util += mu[i] / mu_max[i];
+          ++m;
+        }
+      err /= m;
+      util /= m;
+      std::printf(" a%d %.0f%%/%.3f", a + 1, 100.0 * util, err);
+      if (std::string(v.configuration) == "axle") {
+        EXPECT_LT(err, 0.05) << "axle control: axle " << a + 1 << " tracks its own target";
+      } else {
+        EXPECT_LT(excess, 0.05) << v.configuration << ": axle " << a + 1 << " stays at or below target";
+      }
+    }
+    std::printf("\n");
+    if (std::string(v.configuration) != "axle") {
+      // The reference axle is the lightest of the group (axle 1; axle 4 in the rear bogie).
+      const auto reference = r.series("/control/reference_axle", 0);
+      EXPECT_EQ(reference.back(), 1.0);
+      if (controllers == 2) EXPECT_EQ(r.series("/control/reference_axle", 1).back(), 4.0);
+    }
+  }
+  // Individual-axle control gives the most effort.
+  EXPECT_GT(mean_effort[2], mean_effort[0]);
+  EXPECT_GT(mean_effort[2], mean_effort[1]);
+}
+
+}  // namespace
+}  // namespace locosim
