@@ -19,7 +19,7 @@ expect_in() { # needle file what
 # Help for the command and every subcommand.
 "$locosim" --help >"$work/out" 2>&1; expect_code 0 $? "--help"
 expect_in "run" "$work/out" "--help"; expect_in "curve" "$work/out" "--help"
-for sub in run curve; do
+for sub in run curve compare study; do
   "$locosim" $sub --help >"$work/out" 2>&1; expect_code 0 $? "$sub --help"
 done
 expect_in "CONFIG" "$work/out" "curve --help"
@@ -70,6 +70,17 @@ awk -v m="$mu_wet" 'BEGIN { exit !(m > 0.26 && m < 0.28) }' || fail "curve: wet 
 expect_in "--Q = -5" "$work/out" "curve bad --Q"
 "$locosim" curve --condition ice >"$work/out" 2>&1; expect_code 2 $? "curve bad --condition"
 expect_in "built in are: dry, wet" "$work/out" "curve bad --condition"
+
+# study: the Fig 6.4 adhesion curves as CSV with the peaks printed; bad input exits 2.
+"$locosim" study "$source_dir/configs/fig64_adhesion_curves.yaml" -o "$work/study" --no-plot >"$work/out" 2>&1
+expect_code 0 $? "study"
+[ -s "$work/study/fig64_adhesion_curves.csv" ] || fail "study: no CSV"
+[ -e "$work/study/fig64_adhesion_curves.csv.partial" ] && fail "study: temporary CSV left behind"
+expect_in "AC individual control  peak" "$work/out" "study"
+head -1 "$work/study/fig64_adhesion_curves.csv" | grep -q "^reference_creep,dc_locomotive_kN,ac_bogie_kN,ac_individual_kN" || fail "study: CSV header"
+sed 's/^speed_kmh: 20.0 /speed_kmh: -3 /' "$source_dir/configs/fig64_adhesion_curves.yaml" >"$work/bad_study.yaml"
+"$locosim" study "$work/bad_study.yaml" -o "$work/study" --no-plot >"$work/out" 2>&1; expect_code 2 $? "study bad value"
+expect_in "speed_kmh = '-3': is out of range" "$work/out" "study bad value"
 
 [ $failures -eq 0 ] && echo "cli tests passed"
 exit $failures
