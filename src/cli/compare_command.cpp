@@ -145,6 +145,11 @@ int compareCommand(const CompareOptions& options) {
   try {
     if (!std::filesystem::exists(options.config)) throw ConfigError(options.config + ": no such config file");
     variants = parseVariants(options.variants);
+    for (std::size_t i = 0; i < variants.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (variants[i].label == variants[j].label)
+          throw ConfigError("--variants: " + variants[i].configuration + ":" + variants[i].drive + " is given twice");
+    loadScenario(options.config);  // the file as written: errors point at its own lines
     const std::string text = readFile(options.config);
     stem = std::filesystem::path(options.config).stem().string();
     for (Variant& v : variants) {
@@ -211,6 +216,7 @@ int compareCommand(const CompareOptions& options) {
   writeSummary(base, variants, mpsToKmh(variants.front().scenario.target_speed_m_s));
   std::printf("all variants in %.3f s wall (sum of the variants' own wall times %.3f s): %s_summary.csv, %s_summary.md\n",
               wall, sum, base.c_str(), base.c_str());
+  std::fflush(stdout);  // our lines before the script's
   if (options.plot && plotScriptAvailable("plot_comparison.py")) {
     std::vector<std::string> arguments;
     for (const Variant& v : variants) arguments.push_back(v.output);

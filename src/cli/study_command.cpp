@@ -64,6 +64,7 @@ int studyCommand(const StudyOptions& options) {
   peak(&AdhesionCurvePoint::dc_locomotive_N, "DC locomotive control");
   peak(&AdhesionCurvePoint::ac_bogie_N, "AC bogie control");
   peak(&AdhesionCurvePoint::ac_individual_N, "AC individual control");
+  std::fflush(stdout);  // our lines before the script's
   if (options.plot && plotScriptAvailable("plot_adhesion_study.py")) {
     const std::string png = (std::filesystem::path(options.output_dir) / (study.name + ".png")).string();
     if (!runPlotScript("plot_adhesion_study.py", {csv, "-o", png, "--title", study.description}))

@@ -34,9 +34,14 @@ std::string number(double value) {
 /// The channels only the full model has.
 struct LocomotiveChannels {
   int wheel_load, wheel_force, coupler, substeps, reference_axle, redistribution;
+  int generator_voltage = -1, motor_current = -1;  // DC drive only
   std::array<int, 3> body_x{}, body_z{}, body_pitch{};
 
-  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers) {
+  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers, bool dc) {
+    if (dc) {
+      generator_voltage = l.add({"/drive/generator_voltage", 1, "V", "traction generator voltage (dc_series_parallel)"});
+      motor_current = l.add({"/drive/motor_current", kAxles, "A", "armature (= field) current of each series motor"});
+    }
     redistribution = l.add({"/control/torque_redistribution", kAxles, "N*m",
                             "torque added to a non-slipping axle from the others' reductions (redistribute_torque)"});
     reference_axle = l.add({"/control/reference_axle", controllers, "1",
@@ -127,7 +132,8 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   // ---- output channels ------------------------------------------------------------------
   ChannelLayout layout;
   const TractionChannels ch(layout, kAxles);
-  const LocomotiveChannels lc(layout, d, control->controllers());
+  const bool dc = sc.drive == "dc_series_parallel";
+  const LocomotiveChannels lc(layout, d, control->controllers(), dc);
   sink.begin(layout);
   std::string names;
   for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;
@@ -142,7 +148,6 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   // ---- power plant, creep targets, adhesion optimum per axle -----------------------------
   PowerPlant plant(sc.power_plant, kAxles, kAxles, r, h);
-  const bool dc = sc.drive == "dc_series_parallel";
   DcGeneratorDrive generator(sc.dc_drive);
   std::array<double, kAxles> dc_torque{};  // DC motor torques at the start of the step
   std::array<CreepTarget, kAxles> targets;
@@ -205,7 +210,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   auto captureControllerState = [&]() {
     controller_state[0] = plant.referenceTorque();
     for (int a = 0; a < kAxles; ++a) {
-      controller_state[1 + a] = plant.wheelTorque(a);
+      controller_state[1 + a] = dc ? dc_torque[a] : plant.wheelTorque(a);
       controller_state[1 + kAxles + a] = a < control->controllers() ? control->integral(a) : 0.0;
     }
   };
@@ -253,6 +258,10 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     row[lc.coupler] = contact->couplerForce_N();
     for (int c = 0; c < control->controllers(); ++c) row[lc.reference_axle + c] = control_out.reference_axle[c];
     for (int a = 0; a < kAxles; ++a) row[lc.redistribution + a] = redistribution[a];
+    if (dc) {
+      row[lc.generator_voltage] = generator.voltage_V();
+      for (int a = 0; a < kAxles; ++a) row[lc.motor_current + a] = generator.current_A(a);
+    }
     row[lc.substeps] = substeps;
     for (int b = 0; b < 3; ++b) {
       const Vec3& p = bodies[b].getBodyOriginLocation(state);
