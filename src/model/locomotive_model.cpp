@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "contact/adhesion_limit.h"
 #include "control/slip_estimator.h"
 #include "control/traction_controller.h"
+#include "core/creep_step_guard.h"
 #include "core/errors.h"
 #include "core/units.h"
 #include "model/locomotive_forces.h"
@@ -24,12 +24,6 @@ using SimTK::Vec3;
 constexpr int kAxles = LocomotiveDescription::kAxles;
 constexpr int kWheels = LocomotiveForces::kWheels;
 
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
 
 /// The channels only the full model has.
 struct LocomotiveChannels {
@@ -190,19 +184,19 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   auto checkState = [&](double t) {
     for (int i = 0; i < n_q; ++i)
-      if (!std::isfinite(state.getQ()[i])) throw SimulationError("numerical blow-up at t = " + number(t) + " s: generalized coordinate " + std::to_string(i) + " is not finite");
+      if (!std::isfinite(state.getQ()[i])) throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: generalized coordinate " + std::to_string(i) + " is not finite");
     for (int i = 0; i < n_u; ++i)
-      if (!std::isfinite(state.getU()[i])) throw SimulationError("numerical blow-up at t = " + number(t) + " s: generalized speed " + std::to_string(i) + " is not finite");
+      if (!std::isfinite(state.getU()[i])) throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: generalized speed " + std::to_string(i) + " is not finite");
   };
   auto checkContact = [&](double t) {
     const auto& wheels = contact->wheels();
     for (int w = 0; w < kWheels; ++w) {
       const std::string name = "axle " + std::to_string(w / 2 + 1) + (w % 2 ? " right" : " left") + " wheel";
       if (!std::isfinite(wheels[w].creep_force_N) || !std::isfinite(wheels[w].normal_load_N))
-        throw SimulationError("numerical blow-up at t = " + number(t) + " s: " + name + " creep force or load is not finite");
+        throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: " + name + " creep force or load is not finite");
       if (std::fabs(wheels[w].creep) > sim.max_creep)
-        throw SimulationError("runaway wheel spin at t = " + number(t) + " s: " + name + " creep = " + number(wheels[w].creep) +
-                              " exceeds simulation.max_creep = " + number(sim.max_creep));
+        throw SimulationError("runaway wheel spin at t = " + messageNumber(t) + " s: " + name + " creep = " + messageNumber(wheels[w].creep) +
+                              " exceeds simulation.max_creep = " + messageNumber(sim.max_creep));
     }
   };
 
@@ -274,8 +268,6 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   // Steps whose creep dynamics are too stiff for one explicit step are split (cf. the
   // single-wheelset model): λ = Σ_wheels |dF/ds|·(r²/J + 1/m)/max(|V|, floor) per axle.
-  constexpr double kMaxStepTimesRate = 1.5;
-  constexpr int kMaxSubsteps = 100;
   auto substepsNeeded = [&](double t) {
     const auto& wheels = contact->wheels();
     double worst = 0.0;
@@ -283,11 +275,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       const double V = std::max(std::fabs(wheels[2 * a].ground_speed_m_s), sim.creep_speed_floor_m_s);
       worst = std::max(worst, (wheels[2 * a].creep_slope_N + wheels[2 * a + 1].creep_slope_N) * mobility / V);
     }
-    const double needed = std::ceil(h * worst / kMaxStepTimesRate);
-    if (!(needed <= kMaxSubsteps))
-      throw SimulationError("contact too stiff for the step at t = " + number(t) + " s: creep dynamics " + number(worst) +
-                            " 1/s would need " + number(needed) + " sub-steps of simulation.step_s = " + number(h) + " s");
-    return std::max(1, static_cast<int>(needed));
+    return creepSubsteps(h, worst, t, "creep dynamics of the stiffest wheelset");
   };
 
   const long long progress_every = std::max<long long>(1, steps / 200);
@@ -363,7 +351,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     }
     if (n % progress_every == 0) {
       if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))
-        throw RunCancelled("run cancelled at t = " + number(t) + " s");
+        throw RunCancelled("run cancelled at t = " + messageNumber(t) + " s");
       if (monitor.progress) monitor.progress(static_cast<double>(n) / steps);
     }
   }

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "contact/adhesion_limit.h"
 #include "control/slip_estimator.h"
 #include "core/errors.h"
+#include "core/creep_step_guard.h"
 #include "core/heun.h"
 #include "model/traction_channels.h"
 
@@ -19,12 +19,6 @@ namespace {
 enum StateIndex { kOmega = 0, kSpeed = 1, kPosition = 2 };
 using State = std::array<double, 3>;
 
-std::string formatTime(double t) {
-  std::ostringstream out;
-  out.precision(6);
-  out << t;
-  return out.str();
-}
 
 }  // namespace
 
@@ -59,25 +53,14 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
 
   State x{sc.initial_speed_m_s / r, sc.initial_speed_m_s, 0.0};  // pure rolling at start
 
-  // Low-speed guard. At small creep the creep dynamics have the eigenvalue
-  // λ = r²·k_axle/(J·max(|V|, floor)) (k_axle: the axle's Kalker slope, two wheels), which
-  // grows without bound as V → 0; explicit Heun needs h·λ < 2. Steps with h·λ above
-  // kMaxStepTimesRate are split into equal sub-steps (torque interpolated linearly), so a
-  // start from low speed stays resolved while the reference studies keep one step per row.
-  constexpr double kMaxStepTimesRate = 1.5;
+  // Low-speed guard (core/creep_step_guard.h): λ = r²·k_axle/(J·max(|V|, floor)) with the
+  // stiffest defined friction condition's Kalker slope.
   double stiffest_slope = 0.0;
   for (const PolachFriction& f : friction) stiffest_slope = std::max(stiffest_slope, 2.0 * polachSmallCreepSlope(sc.contact, f));
   const double contact_rate = r * r * stiffest_slope / J;  // λ·V [m/s²]
-  constexpr int kMaxSubsteps = 100;
   auto substepsFor = [&](double t, double speed) {
-    const double rate = contact_rate / std::max(std::fabs(speed), sim.creep_speed_floor_m_s);
-    const double needed = std::ceil(h * rate / kMaxStepTimesRate);
-    if (!(needed <= kMaxSubsteps))
-      throw SimulationError("contact too stiff for the step at t = " + formatTime(t) + " s: axle 1 creep dynamics (" +
-                            formatTime(rate) + " 1/s at " + formatTime(speed) + " m/s) would need " +
-                            formatTime(needed) + " sub-steps of simulation.step_s = " + formatTime(h) +
-                            " s; reduce step_s, raise creep_speed_floor_m_s, or check the wheelset inertia");
-    return std::max(1, static_cast<int>(needed));
+    const double floor_speed = std::max(std::fabs(speed), sim.creep_speed_floor_m_s);
+    return creepSubsteps(h, contact_rate / floor_speed, t, "axle 1 creep dynamics at " + messageNumber(speed) + " m/s");
   };
 
   // Signals sampled at the last control instant and held (zero-order hold).
@@ -137,15 +120,15 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     const char* bad = !std::isfinite(s[kOmega]) ? "axle 1 omega"
                       : !std::isfinite(s[kSpeed]) ? "vehicle speed"
                       : !std::isfinite(s[kPosition]) ? "vehicle position" : nullptr;
-    if (bad) throw SimulationError("numerical blow-up at t = " + formatTime(t) + " s: " + bad + " is not finite");
+    if (bad) throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: " + bad + " is not finite");
   };
   // The contact Heun's first stage found at the start of the row, at no extra evaluation.
   auto checkContact = [&](double t) {
     if (!std::isfinite(sample.force))
-      throw SimulationError("numerical blow-up at t = " + formatTime(t) + " s: axle 1 creep_force is not finite");
+      throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: axle 1 creep_force is not finite");
     if (std::fabs(sample.creep) > sim.max_creep)
-      throw SimulationError("runaway wheel spin at t = " + formatTime(t) + " s: axle 1 creep = " +
-                            formatTime(sample.creep) + " exceeds simulation.max_creep = " + formatTime(sim.max_creep));
+      throw SimulationError("runaway wheel spin at t = " + messageNumber(t) + " s: axle 1 creep = " +
+                            messageNumber(sample.creep) + " exceeds simulation.max_creep = " + messageNumber(sim.max_creep));
   };
 
   const long long progress_every = std::max<long long>(1, steps / 200);
@@ -182,7 +165,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     record(t, x_start);
     if (n % progress_every == 0) {
       if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))
-        throw RunCancelled("run cancelled at t = " + formatTime(t) + " s");
+        throw RunCancelled("run cancelled at t = " + messageNumber(t) + " s");
       if (monitor.progress) monitor.progress(static_cast<double>(n) / steps);
     }
   }
