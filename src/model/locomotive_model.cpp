@@ -182,11 +182,19 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   auto carbodySpeed = [&]() { return bodies[LocomotiveDescription::kCarbody].getBodyOriginVelocity(state)[0]; };
   auto axleSpin = [&](int axle) { return bodies[LocomotiveDescription::wheelsetBody(axle)].getBodyAngularVelocity(state)[1]; };
 
+  // A state that is no longer finite, named by body and coordinate (Planar: pitch, x, z).
   auto checkState = [&](double t) {
-    for (int i = 0; i < n_q; ++i)
-      if (!std::isfinite(state.getQ()[i])) throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: generalized coordinate " + std::to_string(i) + " is not finite");
-    for (int i = 0; i < n_u; ++i)
-      if (!std::isfinite(state.getU()[i])) throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: generalized speed " + std::to_string(i) + " is not finite");
+    static const char* const kCoordinates[3] = {"pitch", "x", "z"};
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      for (int k = 0; k < 3; ++k) {
+        const char* kind = !std::isfinite(bodies[b].getOneQ(state, k)) ? "position"
+                           : !std::isfinite(bodies[b].getOneU(state, k)) ? "speed" : nullptr;
+        if (kind)
+          throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: " + d.bodies()[b].link + " " +
+                                kCoordinates[k] + " " + kind + " is not finite");
+      }
+    if (!std::isfinite(train.getOneQ(state, 0)) || !std::isfinite(train.getOneU(state, 0)))
+      throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: trailing train motion is not finite");
   };
   auto checkContact = [&](double t) {
     const auto& wheels = contact->wheels();

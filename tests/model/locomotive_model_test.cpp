@@ -202,7 +202,8 @@ TEST(LocomotiveModel, NonFiniteStateStopsWithTimeAndSignal) {
     runInMemory(sc);
     FAIL() << "expected a blow-up error";
   } catch (const SimulationError& e) {
-    EXPECT_NE(std::string(e.what()).find("numerical blow-up at t = 0 s: generalized speed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("numerical blow-up at t = 0 s: carbody x speed is not finite"), std::string::npos)
+        << e.what();
   }
 }
 
