@@ -27,12 +27,14 @@ inline std::string messageNumber(double value) {
 constexpr double kMaxStepTimesRate = 1.5;
 constexpr int kMaxSubsteps = 100;
 
-/// Sub-steps for step `step_s` with creep-dynamics rate `rate_per_s` at time `t` (for the
-/// message; `what` names the dynamics, e.g. "axle 1 creep dynamics at 0.5 m/s").
-inline int creepSubsteps(double step_s, double rate_per_s, double t, const std::string& what) {
+/// Sub-steps for step `step_s` with creep-dynamics rate `rate_per_s` at time `t`;
+/// `describe()` names the dynamics for the message (called only on the error path, so
+/// the hot loop builds no strings), e.g. "axle 1 creep dynamics at 0.5 m/s".
+template <class Describe>
+int creepSubsteps(double step_s, double rate_per_s, double t, Describe&& describe) {
   const double needed = std::ceil(step_s * rate_per_s / kMaxStepTimesRate);
   if (!(needed <= kMaxSubsteps))
-    throw SimulationError("contact too stiff for the step at t = " + messageNumber(t) + " s: " + what + " (" +
+    throw SimulationError("contact too stiff for the step at t = " + messageNumber(t) + " s: " + describe() + " (" +
                           messageNumber(rate_per_s) + " 1/s) would need " + messageNumber(needed) +
                           " sub-steps of simulation.step_s = " + messageNumber(step_s) +
                           " s; reduce step_s, raise creep_speed_floor_m_s, or check the wheelset inertia");

@@ -283,7 +283,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       const double V = std::max(std::fabs(wheels[2 * a].ground_speed_m_s), sim.creep_speed_floor_m_s);
       worst = std::max(worst, (wheels[2 * a].creep_slope_N + wheels[2 * a + 1].creep_slope_N) * mobility / V);
     }
-    return creepSubsteps(h, worst, t, "creep dynamics of the stiffest wheelset");
+    return creepSubsteps(h, worst, t, [] { return std::string("creep dynamics of the stiffest wheelset"); });
   };
 
   const long long progress_every = std::max<long long>(1, steps / 200);

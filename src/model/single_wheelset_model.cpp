@@ -60,7 +60,8 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   const double contact_rate = r * r * stiffest_slope / J;  // λ·V [m/s²]
   auto substepsFor = [&](double t, double speed) {
     const double floor_speed = std::max(std::fabs(speed), sim.creep_speed_floor_m_s);
-    return creepSubsteps(h, contact_rate / floor_speed, t, "axle 1 creep dynamics at " + messageNumber(speed) + " m/s");
+    return creepSubsteps(h, contact_rate / floor_speed, t,
+                         [&] { return "axle 1 creep dynamics at " + messageNumber(speed) + " m/s"; });
   };
 
   // Signals sampled at the last control instant and held (zero-order hold).
