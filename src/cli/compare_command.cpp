@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -193,12 +194,14 @@ int compareCommand(const CompareOptions& options) {
     }
     v.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
-  for (std::size_t first = 0; first < variants.size(); first += jobs) {
-    std::vector<std::thread> threads;
-    for (std::size_t i = first; i < std::min(variants.size(), first + jobs); ++i)
-      threads.emplace_back(runVariant, std::ref(variants[i]));
-    for (auto& thread : threads) thread.join();
-  }
+  // A pool of `jobs` threads, each taking the next variant not yet started.
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> threads;
+  for (std::size_t j = 0; j < std::min(jobs, variants.size()); ++j)
+    threads.emplace_back([&] {
+      for (std::size_t i = next++; i < variants.size(); i = next++) runVariant(variants[i]);
+    });
+  for (auto& thread : threads) thread.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double sum = 0.0;
   int failures = 0;
