@@ -23,8 +23,10 @@ namespace locosim {
 
 namespace {
 
-/// Debian's HDF5 is the serial (not thread-safe) build: every call into the library, from
-/// any writer of this process (runs in parallel by `locosim compare`), holds this lock.
+/// Debian's HDF5 C library carries its own thread-safety lock, but HDF5 does not support its
+/// C++ API from several threads (the wrapper objects and error handling are not covered):
+/// every call into the library, from any writer of this process (runs in parallel by
+/// `locosim compare`), holds this lock.
 std::mutex& hdf5Library() {
   static std::mutex lock;
   return lock;

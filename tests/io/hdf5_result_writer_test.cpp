@@ -5,6 +5,7 @@
 #include <H5Cpp.h>
 
 #include <filesystem>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,41 @@ TEST(Hdf5ResultWriter, LeavesNothingWhenNotCommitted) {
   }  // destroyed without commit: the run failed
   EXPECT_FALSE(std::filesystem::exists(path));
   EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+}
+
+TEST(Hdf5ResultWriter, WritersInParallelThreadsProduceCompleteFiles) {
+  // locosim compare runs variants in threads; HDF5's C++ API is not supported from several
+  // threads, so the writer serializes every library call. Four writers at once must all
+  // produce their complete file.
+  const auto dir = std::filesystem::temp_directory_path();
+  const int rows = 5000;
+  std::vector<std::thread> threads;
+  for (int w = 0; w < 4; ++w)
+    threads.emplace_back([&, w] {
+      Hdf5ResultWriter writer((dir / ("locosim_parallel_" + std::to_string(w) + ".h5")).string(), 64);
+      writer.begin(smallLayout());
+      for (int r = 0; r < rows; ++r) {
+        const double row[7] = {double(r), double(w), 0, 0, 1, 0, 1};
+        writer.appendRow(row);
+      }
+      writer.setAttribute("/", "writer", std::to_string(w));
+      writer.commit();
+    });
+  for (auto& t : threads) t.join();
+  for (int w = 0; w < 4; ++w) {
+    const std::string path = (dir / ("locosim_parallel_" + std::to_string(w) + ".h5")).string();
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    H5::DataSet creep = file.openDataSet("/axles/creep");
+    hsize_t dims[2] = {0, 0};
+    creep.getSpace().getSimpleExtentDims(dims);
+    EXPECT_EQ(dims[0], static_cast<hsize_t>(rows)) << path;
+    std::vector<double> values(rows * 3);
+    creep.read(values.data(), H5::PredType::NATIVE_DOUBLE);
+    EXPECT_DOUBLE_EQ(values[3 * (rows - 1)], double(w)) << path;
+    EXPECT_EQ(readStringAttribute(file.openGroup("/"), "writer"), std::to_string(w));
+    file.close();
+    std::filesystem::remove(path);
+  }
 }
 
 }  // namespace
