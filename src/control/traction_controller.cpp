@@ -1,6 +1,7 @@
 // locosim — traction control configurations (see traction_controller.h).
 #include "control/traction_controller.h"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -14,7 +15,11 @@ GroupSlipControl::GroupSlipControl(std::vector<std::vector<int>> groups, const P
     : groups_(std::move(groups)),
       pi_(groups_.size(), PiSlipController(gains, sample_period_s)),
       detector_(detector),
-      redistribute_(redistribute) {}
+      redistribute_(redistribute),
+      gains_(gains),
+      sample_period_s_(sample_period_s),
+      boost_(groups_.size(), 0.0),
+      margin_(groups_.size(), 0.0) {}
 
 void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
   std::array<double, kLocomotiveAxles> creep{};
@@ -37,6 +42,7 @@ void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
       }
     }
     const double reduction = pi_[c].update(target, choice.creep, in.reference_torque_Nm);
+    margin_[c] = target - choice.creep;
     for (int a : axles) {
       out.reduction_Nm[a] = reduction;
       out.active[a] = pi_[c].active();
@@ -44,16 +50,26 @@ void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
     out.reference_axle[c] = choice.axle;
   }
   out.redistribution_Nm.fill(0.0);
-  if (redistribute_) {
-    double taken = 0.0;
-    int receivers = 0;
-    for (int a = 0; a < kLocomotiveAxles; ++a) {
-      taken -= out.reduction_Nm[a];
-      if (!out.active[a]) ++receivers;
-    }
-    if (receivers > 0 && taken > 0.0)
-      for (int a = 0; a < kLocomotiveAxles; ++a)
-        if (!out.active[a]) out.redistribution_Nm[a] = taken / receivers;
+  if (!redistribute_) return;
+  // Torque redistribution: each group's boost B_c ≥ 0 integrates its creep margin
+  // (target − reference creep) with the integral gain, so a group below its target takes on
+  // torque gradually and gives it back when it reaches the target; the boosts together never
+  // exceed the torque the slipping groups have taken away.
+  double taken = 0.0;
+  for (int a = 0; a < kLocomotiveAxles; ++a) taken -= out.reduction_Nm[a];
+  double given = 0.0;
+  for (std::size_t c = 0; c < groups_.size(); ++c) {
+    const double size = static_cast<double>(groups_[c].size());
+    boost_[c] = std::max(0.0, boost_[c] + gains_.ki_Nm_per_s * margin_[c] * sample_period_s_);
+    // Only what the other groups took away can be handed to this one.
+    const double own = -out.reduction_Nm[groups_[c].front()] * size;
+    boost_[c] = std::min(boost_[c], std::max(0.0, taken - own) / size);
+    given += boost_[c] * size;
+  }
+  const double scale = given > taken ? (taken > 0.0 ? taken / given : 0.0) : 1.0;
+  for (std::size_t c = 0; c < groups_.size(); ++c) {
+    boost_[c] *= scale;
+    for (int a : groups_[c]) out.redistribution_Nm[a] = boost_[c];
   }
 }
 

@@ -31,7 +31,7 @@ struct ControlInputs {
 
 struct ControlOutputs {
   std::array<double, kLocomotiveAxles> reduction_Nm{};      ///< ΔT ≤ 0 for each axle's motor
-  std::array<double, kLocomotiveAxles> redistribution_Nm{}; ///< ≥ 0: share of the others' reductions
+  std::array<double, kLocomotiveAxles> redistribution_Nm{}; ///< ≥ 0: torque taken on from slipping groups
   std::array<bool, kLocomotiveAxles> active{};              ///< its controller is reducing torque
   std::vector<int> reference_axle;                          ///< per controller, 1-based; 0 = mean
 };
@@ -53,8 +53,9 @@ class TractionController {
 /// The three named configurations are this with 1, 2 or 6 groups.
 class GroupSlipControl : public TractionController {
  public:
-  /// With `redistribute`, the torque the active controllers take away is shared out equally
-  /// among the axles of the groups that are not slipping, so the locomotive keeps its total
+  /// With `redistribute`, the torque the active controllers take away is handed to the groups
+  /// below their creep target — each group's boost integrates its creep margin with K_I and
+  /// the boosts together never exceed what was taken — so the locomotive keeps its total
   /// effort as long as some axles have adhesion to spare (torque redistribution).
   GroupSlipControl(std::vector<std::vector<int>> groups, const PiGains& gains, double sample_period_s,
                    ReferenceAxleDetector detector, bool redistribute = false);
@@ -68,6 +69,10 @@ class GroupSlipControl : public TractionController {
   std::vector<PiSlipController> pi_;
   ReferenceAxleDetector detector_;
   bool redistribute_ = false;
+  PiGains gains_;
+  double sample_period_s_ = 0.0;
+  std::vector<double> boost_;   ///< redistributed torque per group [N·m], ≥ 0
+  std::vector<double> margin_;  ///< target − reference creep of each group at the last sample
 };
 
 /// The valid configuration names, "locomotive, bogie, axle".

@@ -98,21 +98,27 @@ TEST(TractionController, AxleControlActsOnEachSlippingAxleAlone) {
   for (int a : {1, 2, 4, 5}) EXPECT_EQ(out.reduction_Nm[a], 0.0);
 }
 
-TEST(TractionController, RedistributionSharesTheReductionsAmongNonSlippingAxles) {
+TEST(TractionController, RedistributionHandsTheReductionsToAxlesBelowTarget) {
   auto control = makeTractionController("axle", kGains, kDt, ReferenceAxleDetector(), /*redistribute=*/true);
   ControlOutputs out;
-  control->update(inputsWithCreep({0.08, 0.05, 0.03, 0.10, 0.01, 0.02}), out);
-  const double taken = -(out.reduction_Nm[0] + out.reduction_Nm[3]);
-  ASSERT_GT(taken, 0.0);
-  for (int a : {0, 3}) EXPECT_EQ(out.redistribution_Nm[a], 0.0) << "slipping axles get nothing back";
-  double given = 0.0;
-  for (int a : {1, 2, 4, 5}) {
-    EXPECT_NEAR(out.redistribution_Nm[a], taken / 4.0, 1e-9);
-    given += out.redistribution_Nm[a];
+  const auto in = inputsWithCreep({0.08, 0.05, 0.03, 0.10, 0.069, 0.02});
+  double previous = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    control->update(in, out);
+    const double taken = -(out.reduction_Nm[0] + out.reduction_Nm[3]);
+    double given = 0.0;
+    for (double r : out.redistribution_Nm) given += r;
+    ASSERT_LE(given, taken + 1e-6) << "never more than the slipping axles gave up";
+    for (int a : {0, 3}) ASSERT_EQ(out.redistribution_Nm[a], 0.0) << "slipping axles take nothing on";
+    ASSERT_GE(out.redistribution_Nm[2], previous) << "an axle below target takes torque on gradually";
+    previous = out.redistribution_Nm[2];
   }
-  EXPECT_NEAR(given, taken, 1e-9) << "the total torque is kept";
+  // The furthest below target has taken on the most; the one just below target the least.
+  EXPECT_GT(out.redistribution_Nm[5], out.redistribution_Nm[1]);
+  EXPECT_GT(out.redistribution_Nm[1], out.redistribution_Nm[4]);
+  EXPECT_GT(out.redistribution_Nm[2], 0.0);
   auto plain = makeTractionController("axle", kGains, kDt, ReferenceAxleDetector());
-  plain->update(inputsWithCreep({0.08, 0.05, 0.03, 0.10, 0.01, 0.02}), out);
+  plain->update(in, out);
   for (double r : out.redistribution_Nm) EXPECT_EQ(r, 0.0);
 }
 
