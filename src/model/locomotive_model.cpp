@@ -37,7 +37,7 @@ struct LocomotiveChannels {
       motor_current = l.add({"/drive/motor_current", kAxles, "A", "armature (= field) current of each series motor"});
     }
     redistribution = l.add({"/control/torque_redistribution", kAxles, "N*m",
-                            "torque added to a non-slipping axle from the others' reductions (redistribute_torque)"});
+                            "torque handed to an axle below its target from the slipping groups' reductions (redistribute_torque)"});
     reference_axle = l.add({"/control/reference_axle", controllers, "1",
                             "axle (1…6) each controller regulates, chosen by the detection block; 0 = group mean",
                             ChannelType::Int32});
