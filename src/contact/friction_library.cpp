@@ -27,9 +27,9 @@ int FrictionLibrary::find(const std::string& name) const {
   return -1;
 }
 
-std::string FrictionLibrary::namesList() const {
+std::string FrictionLibrary::namesList(const std::string& separator) const {
   std::string list;
-  for (const auto& condition : conditions_) list += (list.empty() ? "" : ", ") + condition.name;
+  for (const auto& condition : conditions_) list += (list.empty() ? "" : separator) + condition.name;
   return list;
 }
 

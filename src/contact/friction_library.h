@@ -28,8 +28,9 @@ class FrictionLibrary {
   int find(const std::string& name) const;
   const FrictionCondition& get(int index) const { return conditions_.at(index); }
   int size() const { return static_cast<int>(conditions_.size()); }
-  /// "dry, wet, …", for error messages.
-  std::string namesList() const;
+  /// The names joined by `separator`: "dry, wet, …" for messages, "dry,wet" for the HDF5
+  /// attribute /friction@condition_names.
+  std::string namesList(const std::string& separator = ", ") const;
 
  private:
   std::vector<FrictionCondition> conditions_;

@@ -129,9 +129,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   const bool dc = sc.drive == "dc_series_parallel";
   const LocomotiveChannels lc(layout, d, control->controllers(), dc);
   sink.begin(layout);
-  std::string names;
-  for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;
-  sink.setAttribute("/friction", "condition_names", names);
+  sink.setAttribute("/friction", "condition_names", sc.friction.namesList(","));
   sink.setAttribute("/model", "axle_x", d.axleX_m(), "m");
   sink.setAttribute("/model", "coupler_height", {d.coupler().point.z}, "m");
   sink.setAttribute("/model", "mass", {d.totalMass_kg()}, "kg");
@@ -198,13 +196,15 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   };
   auto checkContact = [&](double t) {
     const auto& wheels = contact->wheels();
+    // Messages are built only on the error path: this runs every step.
+    auto name = [](int w) { return "axle " + std::to_string(w / 2 + 1) + (w % 2 ? " right" : " left") + " wheel"; };
     for (int w = 0; w < kWheels; ++w) {
-      const std::string name = "axle " + std::to_string(w / 2 + 1) + (w % 2 ? " right" : " left") + " wheel";
       if (!std::isfinite(wheels[w].creep_force_N) || !std::isfinite(wheels[w].normal_load_N))
-        throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: " + name + " creep force or load is not finite");
+        throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: " + name(w) +
+                              " creep force or load is not finite");
       if (std::fabs(wheels[w].creep) > sim.max_creep)
-        throw SimulationError("runaway wheel spin at t = " + messageNumber(t) + " s: " + name + " creep = " + messageNumber(wheels[w].creep) +
-                              " exceeds simulation.max_creep = " + messageNumber(sim.max_creep));
+        throw SimulationError("runaway wheel spin at t = " + messageNumber(t) + " s: " + name(w) + " creep = " +
+                              messageNumber(wheels[w].creep) + " exceeds simulation.max_creep = " + messageNumber(sim.max_creep));
     }
   };
 

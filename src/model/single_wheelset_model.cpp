@@ -41,9 +41,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   ChannelLayout layout;
   const TractionChannels ch(layout, 1);
   sink.begin(layout);
-  std::string names;
-  for (int i = 0; i < sc.friction.size(); ++i) names += (i ? "," : "") + sc.friction.get(i).name;
-  sink.setAttribute("/friction", "condition_names", names);
+  sink.setAttribute("/friction", "condition_names", sc.friction.namesList(","));
   std::vector<double> row(layout.rowSize(), 0.0);
 
   PowerPlant plant(sc.power_plant, axles, /*drives=*/1, r, h);

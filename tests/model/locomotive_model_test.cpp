@@ -178,7 +178,9 @@ TEST(LocomotiveModel, Case2KeepsEveryAxleNearItsTargetWhileAccelerating) {
     EXPECT_LE(worst, 0.10) << "axle " << a + 1;
   }
   for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] > 3.0) ASSERT_GE(v[i] - v[i - 1], -1e-6) << "speed must rise at t = " << t[i];
+    if (t[i] > 3.0) {
+      ASSERT_GE(v[i] - v[i - 1], -1e-6) << "speed must rise at t = " << t[i];
+    }
   EXPECT_GT(v.back(), 10.0);  // from 10 km/h (2.8 m/s) to over 36 km/h in 100 s
 }
 
@@ -267,7 +269,9 @@ TEST(LocomotiveModel, ControlConfigurationsInTheDryPartOfTheAccelerationComparis
       // The reference axle is the lightest of the group (axle 1; axle 4 in the rear bogie).
       const auto reference = r.series("/control/reference_axle", 0);
       EXPECT_EQ(reference.back(), 1.0);
-      if (controllers == 2) EXPECT_EQ(r.series("/control/reference_axle", 1).back(), 4.0);
+      if (controllers == 2) {
+        EXPECT_EQ(r.series("/control/reference_axle", 1).back(), 4.0);
+      }
     }
   }
   // Individual-axle control gives the most effort.
