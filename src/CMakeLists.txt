@@ -20,6 +20,7 @@ add_library(locosim_lib STATIC
   model/locomotive_model.cpp
   powertrain/dc_generator_drive.cpp
   powertrain/dc_series_motor.cpp
+  powertrain/induction_motor.cpp
   powertrain/notch_schedule.cpp
   powertrain/power_plant.cpp
   powertrain/tractive_effort.cpp

@@ -20,6 +20,7 @@ add_executable(locosim_tests
   model/locomotive_description_test.cpp
   powertrain/power_plant_test.cpp
   powertrain/dc_drive_test.cpp
+  powertrain/induction_motor_test.cpp
   vehicle/train_resistance_test.cpp
   studies/adhesion_curve_study_test.cpp
 )

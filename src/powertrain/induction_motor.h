@@ -10,6 +10,7 @@
 // T_k = 3·p·Ψ²/(2·L2σ), and is nearly linear in ω2 at small slip (slope 3·p·Ψ²/R2'): this is
 // what shares torque between motors fed at one frequency. Iron and mechanical losses are not
 // modelled. Torque and speed are at the motor shaft; the drive applies the gear.
+// The reference motor's data and their derivation: docs/induction_motor.md.
 #pragma once
 
 #include <complex>
