@@ -3,7 +3,7 @@
 # idle → 8 over 2 s, then 8; dry rail with a wet section 150–300 m along the track, which reaches
 # axle 1 first; weight transfer active; 120 s. Run the three variants with
 #   locosim compare configs/acceleration_comparison.yaml \
-#       --variants locomotive:dc_series_parallel,bogie:ac_inverter,axle:ac_inverter
+#       --variants locomotive:dc_series_parallel,bogie:ac_induction,axle:ac_induction,bogie:ac_torque_source
 # The drive and the control configuration below are the defaults a plain `locosim run` uses.
 description: "Acceleration comparison: 10 km/h start, notch 8, 30 x 120 t, dry with a wet section 150-300 m (full Co-Co model)"
 model: locomotive
@@ -38,7 +38,20 @@ power_plant:
   alternator_lag_s: 0.8
   motor_lag_s: 0.033
   motor_torque_limit_Nm: 53350
-  drive: ac_inverter           # ac_inverter | dc_series_parallel (compare switches it)
+  drive: ac_induction          # ac_induction | ac_torque_source | dc_series_parallel (compare switches it)
+  induction_drive:             # induction motors, one inverter per controlled group (docs/drives.md)
+    pole_pairs: 2                            # 4-pole
+    stator_resistance_ohm: 0.075             # R1 per phase
+    stator_leakage_H: 0.0031                 # L1 sigma
+    magnetising_H: 0.040                     # Lm
+    rotor_resistance_ohm: 0.094              # R2' referred to the stator
+    rotor_leakage_H: 0.0031                  # L2 sigma' referred to the stator
+    rated_flux_Vs: 4.8                       # air-gap flux linkage held below base speed (rms)
+    gear_ratio: 5.3125                       # 85:16
+    gear_efficiency: 0.98
+    max_phase_voltage_V: 1310                # inverter limit, phase rms (2269 V line)
+    max_current_A: 450                       # stator current limit per motor, rms
+    frequency_reference: mean                # rotor speed a group inverter follows: mean | fastest | slowest
   dc_drive:                    # series motors in parallel on one generator (docs/control.md):
     saturated_flux_constant_Nm_per_A: 53.6   # k_sat at the axle: 600 kN starting at 1300 A
     knee_current_A: 400                      # magnetisation knee

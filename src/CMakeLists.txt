@@ -11,6 +11,7 @@ add_library(locosim_lib STATIC
   core/scenario_runner.cpp
   io/comparison_metrics.cpp
   io/config_node.cpp
+  io/drive_config.cpp
   io/hdf5_result_writer.cpp
   io/scenario_loader.cpp
   model/locomotive_description.cpp
@@ -20,9 +21,12 @@ add_library(locosim_lib STATIC
   model/locomotive_model.cpp
   powertrain/dc_generator_drive.cpp
   powertrain/dc_series_motor.cpp
+  powertrain/drive_table.cpp
+  powertrain/induction_drive.cpp
   powertrain/induction_motor.cpp
   powertrain/notch_schedule.cpp
   powertrain/power_plant.cpp
+  powertrain/torque_source_drive.cpp
   powertrain/tractive_effort.cpp
   studies/adhesion_curve_study.cpp
   vehicle/train_resistance.cpp

@@ -21,6 +21,7 @@ add_executable(locosim_tests
   powertrain/power_plant_test.cpp
   powertrain/dc_drive_test.cpp
   powertrain/induction_motor_test.cpp
+  powertrain/induction_drive_test.cpp
   vehicle/train_resistance_test.cpp
   studies/adhesion_curve_study_test.cpp
 )

@@ -30,6 +30,7 @@
 #include "core/scenario_runner.h"
 #include "core/units.h"
 #include "io/comparison_metrics.h"
+#include "powertrain/drive_table.h"
 #include "io/hdf5_result_writer.h"
 #include "io/scenario_loader.h"
 
@@ -60,19 +61,22 @@ std::vector<Variant> parseVariants(const std::string& text) {
   while (std::getline(list, item, ',')) {
     const auto colon = item.find(':');
     if (colon == std::string::npos)
-      throw ConfigError("--variants: '" + item + "' is not control:drive (e.g. bogie:ac_inverter)");
+      throw ConfigError("--variants: '" + item + "' is not control:drive (e.g. bogie:ac_induction)");
     Variant v;
     v.configuration = item.substr(0, colon);
     v.drive = item.substr(colon + 1);
     if (v.configuration != "locomotive" && v.configuration != "bogie" && v.configuration != "axle")
       throw ConfigError("--variants: '" + v.configuration + "' is not a control configuration; valid are: " +
                         tractionControlNames());
-    if (v.drive != "ac_inverter" && v.drive != "dc_series_parallel")
-      throw ConfigError("--variants: '" + v.drive + "' is not a drive; valid are: ac_inverter, dc_series_parallel");
+    try {
+      tractionDriveRefusal(v.drive, {}, 0);  // only asks whether the name is known
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("--variants: " + std::string(e.what()));
+    }
     v.label = v.configuration + "_" + v.drive;
     variants.push_back(std::move(v));
   }
-  if (variants.size() < 2) throw ConfigError("--variants: give at least two variants, e.g. bogie:ac_inverter,axle:ac_inverter");
+  if (variants.size() < 2) throw ConfigError("--variants: give at least two variants, e.g. bogie:ac_induction,axle:ac_induction");
   return variants;
 }
 
@@ -97,6 +101,7 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
   for (int a = 1; a <= axles; ++a) header.push_back("utilisation_axle" + std::to_string(a));
   for (int a = 1; a <= axles; ++a) header.push_back("max_creep_axle" + std::to_string(a));
   for (int a = 1; a <= axles; ++a) header.push_back("slip_energy_kJ_axle" + std::to_string(a));
+  for (int a = 1; a <= axles; ++a) header.push_back("bogie_torque_share_axle" + std::to_string(a));
   std::vector<std::vector<std::string>> rows;
   for (const Variant& v : variants) {
     const ComparisonFigures& f = v.figures;
@@ -106,6 +111,7 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
     for (double u : f.utilisation) row.push_back(fixed(u, 4));
     for (double c : f.max_creep) row.push_back(fixed(c, 4));
     for (double e : f.slip_energy_J) row.push_back(fixed(e / 1e3, 1));
+    for (double share : f.bogie_torque_share) row.push_back(fixed(share, 4));
     rows.push_back(row);
   }
   std::ofstream csv(base + "_summary.csv");
@@ -120,7 +126,9 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
   md << "Traction phase: from the first row with notch > 0 until the target speed ("
      << (std::isfinite(target_kmh) ? fixed(target_kmh, 1) + " km/h" : std::string("none: to the end")) << ").\n"
      << "Utilisation: mean of μ/μ_max per axle over the traction phase, μ_max at the axle's own live load. "
-     << "Slip energy: ∫F·w dt per axle over the run (wear indicator). Rail energy: ∫F_total·V dt.\n\n";
+     << "Slip energy: ∫F·w dt per axle over the run (wear indicator). Rail energy: ∫F_total·V dt. "
+     << "Bogie torque share: the axle's mean torque over the traction phase divided by the sum of its bogie's "
+     << "(1/3 = equal sharing).\n\n";
   md << "| variant | mean TE [kN] | time to target [s] | distance to target [m] | rail energy [MJ] |\n|---|---|---|---|---|\n";
   for (const auto& row : rows) md << "| " << row[0] << " | " << row[1] << " | " << row[3] << " | " << row[4] << " | " << row[5] << " |\n";
   auto perAxle = [&](const char* title, std::size_t first) {
@@ -138,6 +146,7 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
   perAxle("utilisation μ/μ_max", 6);
   perAxle("max creep", 6 + axles);
   perAxle("slip energy [kJ]", 6 + 2 * axles);
+  perAxle("share of the bogie's torque", 6 + 3 * axles);
 }
 
 int compareCommand(const CompareOptions& options) {
@@ -241,7 +250,8 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
   compare->add_option("CONFIG", options->config, "scenario config file (model: locomotive)")->required();
   compare->add_option("--variants", options->variants,
                       "comma-separated control:drive pairs, control in {locomotive, bogie, axle}, drive in\n"
-                      "{ac_inverter, dc_series_parallel}, e.g. locomotive:dc_series_parallel,bogie:ac_inverter,axle:ac_inverter")
+                      "{" + tractionDriveNames() + "},\n"
+                      "e.g. locomotive:dc_series_parallel,bogie:ac_induction,axle:ac_induction")
       ->required();
   compare->add_option("-o,--output-dir", options->output_dir, "directory for the results (default: results)");
   compare->add_flag("!--no-plot", options->plot, "do not draw the comparison plot");

@@ -1,12 +1,15 @@
 // locosim — `locosim study CONFIG [-o DIR]`.
 // Owns: running a study config (`study: adhesion_curves`), writing its CSV (one row per
-// reference creep: creep, bogie tractive effort under DC locomotive, AC bogie and AC
-// individual control [kN], the DC axles' creeps and generator voltage), printing the peak of
+// reference creep: creep, bogie tractive effort under DC locomotive control, AC bogie control
+// with induction motors on one inverter and with the equal-torque idealisation, AC individual
+// control [kN], the DC axles' creeps and generator voltage, the induction axles' creeps and
+// torques and the inverter's stator frequency), printing the peak of
 // each curve, and drawing the figure with scripts/plot_adhesion_study.py when available.
 // The CSV is written under a temporary name and renamed when complete. Exit 0, or 2 for bad input.
 #include "cli/study_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,20 +42,28 @@ int studyCommand(const StudyOptions& options) {
   const std::string csv = (std::filesystem::path(options.output_dir) / (study.name + ".csv")).string();
   {
     std::ofstream out(csv + ".partial");
-    out << "reference_creep,dc_locomotive_kN,ac_bogie_kN,ac_individual_kN,dc_creep_axle1,dc_creep_axle2,dc_creep_axle3,"
-           "dc_voltage_V\n";
+    out << "reference_creep,dc_locomotive_kN,ac_bogie_induction_kN,ac_bogie_torque_source_kN,ac_individual_kN,"
+           "dc_creep_axle1,dc_creep_axle2,dc_creep_axle3,dc_voltage_V,"
+           "induction_creep_axle1,induction_creep_axle2,induction_creep_axle3,"
+           "induction_torque_kNm_axle1,induction_torque_kNm_axle2,induction_torque_kNm_axle3,induction_frequency_Hz\n";
     for (const AdhesionCurvePoint& p : points) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.2f\n", p.reference_creep,
-                    p.dc_locomotive_N / 1e3, p.ac_bogie_N / 1e3, p.ac_individual_N / 1e3, p.dc_creep[0], p.dc_creep[1],
-                    p.dc_creep[2], p.dc_voltage_V);
+      char line[512];
+      std::snprintf(line, sizeof line,
+                    "%.5f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.2f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n",
+                    p.reference_creep, p.dc_locomotive_N / 1e3, p.ac_bogie_induction_N / 1e3,
+                    p.ac_bogie_torque_source_N / 1e3, p.ac_individual_N / 1e3, p.dc_creep[0], p.dc_creep[1],
+                    p.dc_creep[2], p.dc_voltage_V, p.induction_creep[0], p.induction_creep[1], p.induction_creep[2],
+                    p.induction_torque_Nm[0] / 1e3, p.induction_torque_Nm[1] / 1e3, p.induction_torque_Nm[2] / 1e3,
+                    p.induction_frequency_Hz);
       out << line;
     }
   }
   std::filesystem::rename(csv + ".partial", csv);
   auto peak = [&](double AdhesionCurvePoint::*member, const char* label) {
-    const auto best = std::max_element(points.begin(), points.end(),
-                                       [&](const auto& a, const auto& b) { return a.*member < b.*member; });
+    // NaN (a point the drive cannot reach) never wins.
+    const auto best = std::max_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+      return std::isnan(a.*member) || (!std::isnan(b.*member) && a.*member < b.*member);
+    });
     const double last = points.back().*member;
     std::printf("  %-22s peak %.1f kN at reference creep %.3f; at %.3f: %.1f kN (%+.1f %% from the peak)\n", label,
                 (*best).*member / 1e3, best->reference_creep, points.back().reference_creep, last / 1e3,
@@ -62,7 +73,8 @@ int studyCommand(const StudyOptions& options) {
               study.axle_loads_N[0] / 1e3, study.axle_loads_N[1] / 1e3, study.axle_loads_N[2] / 1e3, study.speed_m_s * 3.6,
               study.condition.c_str(), csv.c_str());
   peak(&AdhesionCurvePoint::dc_locomotive_N, "DC locomotive control");
-  peak(&AdhesionCurvePoint::ac_bogie_N, "AC bogie control");
+  peak(&AdhesionCurvePoint::ac_bogie_induction_N, "AC bogie, induction");
+  peak(&AdhesionCurvePoint::ac_bogie_torque_source_N, "AC bogie, torque source");
   peak(&AdhesionCurvePoint::ac_individual_N, "AC individual control");
   std::fflush(stdout);  // our lines before the script's
   if (options.plot && plotScriptAvailable("plot_adhesion_study.py")) {

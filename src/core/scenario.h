@@ -16,7 +16,7 @@
 #include "control/pi_slip_controller.h"
 #include "control/reference_axle_detector.h"
 #include "model/locomotive_description.h"
-#include "powertrain/dc_generator_drive.h"
+#include "powertrain/drive_table.h"
 #include "powertrain/notch_schedule.h"
 #include "powertrain/power_plant.h"
 #include "vehicle/train_resistance.h"
@@ -78,10 +78,8 @@ struct Scenario {
   FrictionSchedule friction_schedule;
 
   PowerPlantParameters power_plant;
-  /// ac_inverter: torque-controlled inverter + motor lag per controlled group;
-  /// dc_series_parallel: series motors in parallel on one generator (full model only).
-  std::string drive = "ac_inverter";
-  DcGeneratorDriveParameters dc_drive;
+  /// The drive (powertrain/drive_table.h): its name and the parameters of each technology.
+  DriveSettings drive;
   NotchSchedule notch;
   ControlSettings control;
 

@@ -23,11 +23,13 @@ void ComparisonMetrics::begin(const ChannelLayout& layout) {
   mu_max_ = at("/axles/mu_max");
   force_ = at("/axles/creep_force");
   slip_ = at("/axles/slip_velocity");
+  torque_ = at("/axles/torque");
   axles_ = layout.channels()[layout.find("/axles/creep")].columns;
   figures_.utilisation.assign(axles_, 0.0);
   figures_.max_creep.assign(axles_, 0.0);
   figures_.slip_energy_J.assign(axles_, 0.0);
   utilisation_sum_.assign(axles_, 0.0);
+  torque_sum_.assign(axles_, 0.0);
   previous_.assign(layout.rowSize(), 0.0);
   next_.begin(layout);
 }
@@ -54,6 +56,7 @@ void ComparisonMetrics::appendRow(const double* row) {
   if (traction_ && !reached_) {
     for (int a = 0; a < axles_; ++a)
       if (row[mu_max_ + a] > 0.0) utilisation_sum_[a] += row[mu_ + a] / row[mu_max_ + a];
+    for (int a = 0; a < axles_; ++a) torque_sum_[a] += row[torque_ + a];
     ++utilisation_rows_;
     if (std::isfinite(target_) && row[speed_] >= target_) {
       reached_ = true;
@@ -70,6 +73,13 @@ ComparisonFigures ComparisonMetrics::figures() const {
   out.traction_phase_s = phase_time_;
   out.mean_tractive_effort_N = phase_time_ > 0.0 ? effort_integral_ / phase_time_ : 0.0;
   for (int a = 0; a < axles_; ++a) out.utilisation[a] = utilisation_rows_ ? utilisation_sum_[a] / utilisation_rows_ : 0.0;
+  const int per_bogie = axles_ == 6 ? 3 : axles_;
+  out.bogie_torque_share.assign(axles_, 0.0);
+  for (int a = 0; a < axles_; ++a) {
+    double bogie = 0.0;
+    for (int b = a - a % per_bogie; b < a - a % per_bogie + per_bogie; ++b) bogie += torque_sum_[b];
+    out.bogie_torque_share[a] = bogie > 0.0 ? torque_sum_[a] / bogie : 0.0;
+  }
   return out;
 }
 

@@ -4,7 +4,9 @@
 // first row with notch > 0 until the target speed is reached, or the end), time and distance
 // to the target speed, per-axle mean adhesion utilisation μ/μ_max at its live load over the
 // traction phase, per-axle maximum creep, per-axle slip energy ∫F·w dt (a wear indicator) and
-// the energy at the rail ∫F_total·V dt. Needs the common traction channels.
+// the energy at the rail ∫F_total·V dt, and each axle's share of its bogie's torque (mean torque
+// over the traction phase; bogies of three axles when there are six, else all axles as one).
+// Needs the common traction channels.
 #pragma once
 
 #include <limits>
@@ -23,6 +25,7 @@ struct ComparisonFigures {
   std::vector<double> utilisation;       ///< per axle [-]
   std::vector<double> max_creep;         ///< per axle [-]
   std::vector<double> slip_energy_J;     ///< per axle [J]
+  std::vector<double> bogie_torque_share;///< per axle: its mean torque / its bogie's [-]
   double rail_energy_J = 0.0;
 };
 
@@ -49,11 +52,11 @@ class ComparisonMetrics : public ResultSink {
   ResultSink& next_;
   double target_;
   int axles_ = 0;
-  int time_ = 0, speed_ = 0, position_ = 0, effort_ = 0, notch_ = 0, creep_ = 0, mu_ = 0, mu_max_ = 0, force_ = 0, slip_ = 0;
+  int time_ = 0, speed_ = 0, position_ = 0, effort_ = 0, notch_ = 0, creep_ = 0, mu_ = 0, mu_max_ = 0, force_ = 0, slip_ = 0, torque_ = 0;
   bool have_previous_ = false, traction_ = false, reached_ = false;
   std::vector<double> previous_;
   double effort_integral_ = 0.0, phase_time_ = 0.0, phase_start_ = 0.0;
-  std::vector<double> utilisation_sum_;
+  std::vector<double> utilisation_sum_, torque_sum_;
   long long utilisation_rows_ = 0;
   ComparisonFigures figures_;
 };

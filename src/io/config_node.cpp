@@ -311,6 +311,37 @@ std::vector<double> ConfigNode::numberList(const std::string& key, const NumberR
   return values;
 }
 
+std::vector<std::vector<double>> ConfigNode::numberLists(const std::string& key, std::size_t width,
+                                                         const NumberRule& rule) const {
+  const YAML::Node found = value(key);
+  const std::string expected = "a list of lists of " + std::to_string(width) + " numbers, each " + rule.describe();
+  if (!found.IsSequence() || found.size() == 0) fail(key, "is not a non-empty list; expected " + expected);
+  std::vector<std::vector<double>> values;
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const YAML::Node item = found[i];
+    auto bad = [&](const YAML::Node& at, const std::string& index) {
+      throw ConfigError(markText(document_->file, at.Mark()) + ": " + pathOf(key) + index + " = " + oneLine(at) +
+                        ": expected " + expected);
+    };
+    if (!item.IsSequence() || item.size() != width) bad(item, "[" + std::to_string(i) + "]");
+    std::vector<double> row;
+    YAML::Node resolved_row(YAML::NodeType::Sequence);
+    resolved_row.SetStyle(YAML::EmitterStyle::Flow);
+    for (std::size_t j = 0; j < width; ++j) {
+      double parsed = 0.0;
+      if (!convertScalar(item[j], parsed) || !rule.accepts(parsed))
+        bad(item[j], "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+      row.push_back(parsed);
+      resolved_row.push_back(resolvedNumber(parsed));
+    }
+    values.push_back(row);
+    resolved.push_back(resolved_row);
+  }
+  resolved_[key] = resolved;
+  return values;
+}
+
 std::vector<std::string> ConfigNode::textList(const std::string& key) const {
   const YAML::Node found = value(key);
   if (!found.IsSequence() || found.size() == 0) fail(key, "is not a non-empty list; expected [name, …]");

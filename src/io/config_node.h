@@ -61,6 +61,8 @@ class ConfigNode {
   /// A required non-empty list of numbers / of texts.
   std::vector<double> numberList(const std::string& key, const NumberRule& rule) const;
   std::vector<std::string> textList(const std::string& key) const;
+  /// A required non-empty list of lists of `width` numbers each, e.g. [[1, 2], [3, 4]].
+  std::vector<std::vector<double>> numberLists(const std::string& key, std::size_t width, const NumberRule& rule) const;
 
   bool has(const std::string& key) const;
   /// A required mapping.

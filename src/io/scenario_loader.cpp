@@ -11,6 +11,8 @@
 #include "core/units.h"
 #include "control/traction_controller.h"
 #include "io/config_node.h"
+#include "io/drive_config.h"
+#include "powertrain/drive_table.h"
 
 namespace locosim {
 namespace {
@@ -79,6 +81,25 @@ void readTrain(const ConfigNode& node, Scenario& sc) {
   }
 }
 
+/// power_plant.drive and the parameter section of each drive technology. A section may stand
+/// in any config (so that a comparison can switch drives); it is read and checked whenever
+/// present, and required by its drive.
+void readDrive(const ConfigNode& node, Scenario& sc) {
+  DriveSettings& drive = sc.drive;
+  drive.motor_lag_s = sc.power_plant.motor_lag_s;
+  drive.motor_torque_limit_Nm = sc.power_plant.motor_torque_limit_Nm;
+  if (node.has("drive") && node.text("drive") == "ac_inverter")
+    node.fail("drive", "was renamed: the equal-torque idealisation is ac_torque_source; ac_induction models "
+                       "induction motors on inverters");
+  drive.name = node.choice("drive", "ac_torque_source", {"ac_torque_source", "ac_induction", "dc_series_parallel"});
+  if (drive.name == "dc_series_parallel" || node.has("dc_drive")) readDcDrive(node.child("dc_drive"), drive.dc);
+  if (drive.name == "ac_induction" || node.has("induction_drive"))
+    readInductionDrive(node.child("induction_drive"), drive.induction);
+  const int axles = sc.locomotive ? LocomotiveDescription::kAxles : 1;
+  const std::string refusal = tractionDriveRefusal(drive.name, {{0}}, axles);
+  if (!sc.locomotive && !refusal.empty()) node.fail("drive", refusal);
+}
+
 void readPowerPlant(const ConfigNode& node, Scenario& sc) {
   PowerPlantParameters& pp = sc.power_plant;
   pp.curve.max_tractive_effort_N = node.number("max_tractive_effort_N", NumberRule::above(0.0, 1e7, "N"));
@@ -94,20 +115,7 @@ void readPowerPlant(const ConfigNode& node, Scenario& sc) {
     node.fail("speed_limit_band_kmh", "has no effect without power_plant.speed_limit_kmh; set both or neither");
   }
 
-  sc.drive = node.choice("drive", "ac_inverter", {"ac_inverter", "dc_series_parallel"});
-  if (sc.drive == "dc_series_parallel" && !sc.locomotive)
-    node.fail("drive", "needs model: locomotive (six motors on one generator)");
-  // dc_drive is required by dc_series_parallel and may stand in any config (so that a
-  // comparison can switch drives); it is read and checked whenever present.
-  if (sc.drive == "dc_series_parallel" || node.has("dc_drive")) {
-    const ConfigNode dc = node.child("dc_drive");
-    sc.dc_drive.motor.saturated_flux_constant_Nm_per_A =
-        dc.number("saturated_flux_constant_Nm_per_A", NumberRule::above(0.0, 1e4, "N*m/A at the axle"));
-    sc.dc_drive.motor.knee_current_A = dc.number("knee_current_A", NumberRule::above(0.0, 1e5, "A"));
-    sc.dc_drive.motor.resistance_ohm = dc.number("resistance_ohm", NumberRule::above(0.0, 10.0, "ohm"));
-    sc.dc_drive.max_voltage_V = dc.number("max_voltage_V", NumberRule::above(0.0, 1e5, "V"));
-    sc.dc_drive.excitation_lag_s = dc.number("excitation_lag_s", NumberRule::between(0.0, 10.0, "s"));
-  }
+  readDrive(node, sc);
   std::vector<NotchSchedule::Point> points;
   for (const ConfigNode& item : node.list("notch_schedule")) {
     NotchSchedule::Point p;
@@ -266,11 +274,12 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);
   readControl(root.child("control"), sc);
-  if (sc.drive == "dc_series_parallel" && sc.control.configuration != "locomotive")
-    root.child("control").fail("configuration",
-                               "cannot drive a dc_series_parallel locomotive: its six motors share one generator, so "
-                               "only locomotive control (one command to the generator) makes physical sense; " +
-                                   sc.control.configuration + " control needs one inverter per group (drive: ac_inverter)");
+  {  // the drive's inverters or generator follow the control configuration's groups
+    const auto controller = makeTractionController(sc.control.configuration, sc.control.gains, 1e-3, sc.control.reference_axle);
+    const std::string refusal = tractionDriveRefusal(sc.drive.name, controller->groups(), sc.locomotive ? LocomotiveDescription::kAxles : 1);
+    if (!refusal.empty())
+      root.child("control").fail("configuration", "cannot be driven by power_plant.drive = " + sc.drive.name + ": " + refusal);
+  }
   root.rejectUnknownKeys();
   sc.resolved_config = root.resolvedText();
   return sc;

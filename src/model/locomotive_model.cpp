@@ -16,6 +16,7 @@
 #include "core/units.h"
 #include "model/locomotive_forces.h"
 #include "model/traction_channels.h"
+#include "powertrain/drive_table.h"
 
 namespace locosim {
 namespace {
@@ -28,14 +29,9 @@ constexpr int kWheels = LocomotiveForces::kWheels;
 /// The channels only the full model has.
 struct LocomotiveChannels {
   int wheel_load, wheel_force, coupler, substeps, reference_axle, redistribution;
-  int generator_voltage = -1, motor_current = -1;  // DC drive only
   std::array<int, 3> body_x{}, body_z{}, body_pitch{};
 
-  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers, bool dc) {
-    if (dc) {
-      generator_voltage = l.add({"/drive/generator_voltage", 1, "V", "traction generator voltage (dc_series_parallel)"});
-      motor_current = l.add({"/drive/motor_current", kAxles, "A", "armature (= field) current of each series motor"});
-    }
+  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers) {
     redistribution = l.add({"/control/torque_redistribution", kAxles, "N*m",
                             "torque handed to an axle below its target from the slipping groups' reductions (redistribute_torque)"});
     reference_axle = l.add({"/control/reference_axle", controllers, "1",
@@ -126,8 +122,10 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   // ---- output channels ------------------------------------------------------------------
   ChannelLayout layout;
   const TractionChannels ch(layout, kAxles);
-  const bool dc = sc.drive == "dc_series_parallel";
-  const LocomotiveChannels lc(layout, d, control->controllers(), dc);
+  const LocomotiveChannels lc(layout, d, control->controllers());
+  // ---- the drive: its inverters or generator follow the controller's groups ------------------
+  const std::unique_ptr<TractionDrive> drive = makeTractionDrive(sc.drive, control->groups(), kAxles);
+  drive->declareChannels(layout);
   sink.begin(layout);
   sink.setAttribute("/friction", "condition_names", sc.friction.namesList(","));
   sink.setAttribute("/model", "axle_x", d.axleX_m(), "m");
@@ -139,9 +137,8 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   std::vector<double> row(layout.rowSize(), 0.0);
 
   // ---- power plant, creep targets, adhesion optimum per axle -----------------------------
-  PowerPlant plant(sc.power_plant, kAxles, kAxles, r, h);
-  DcGeneratorDrive generator(sc.dc_drive);
-  std::array<double, kAxles> dc_torque{};  // DC motor torques at the start of the step
+  PowerPlant plant(sc.power_plant, kAxles, r, h);
+  std::vector<double> group_command(control->controllers(), 0.0);
   std::array<CreepTarget, kAxles> targets;
   std::array<AdhesionOptimumCache, kAxles> optimum;
   for (int i = 0; i < kAxles; ++i) {
@@ -212,7 +209,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   auto captureControllerState = [&]() {
     controller_state[0] = plant.referenceTorque();
     for (int a = 0; a < kAxles; ++a) {
-      controller_state[1 + a] = dc ? dc_torque[a] : plant.wheelTorque(a);
+      controller_state[1 + a] = drive->axleTorque_Nm(a);
       controller_state[1 + kAxles + a] = a < control->controllers() ? control->integral(a) : 0.0;
     }
   };
@@ -260,10 +257,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     row[lc.coupler] = contact->couplerForce_N();
     for (int c = 0; c < control->controllers(); ++c) row[lc.reference_axle + c] = control_out.reference_axle[c];
     for (int a = 0; a < kAxles; ++a) row[lc.redistribution + a] = redistribution[a];
-    if (dc) {
-      row[lc.generator_voltage] = generator.voltage_V();
-      for (int a = 0; a < kAxles; ++a) row[lc.motor_current + a] = generator.current_A(a);
-    }
+    drive->writeChannels(row.data());
     row[lc.substeps] = substeps;
     for (int b = 0; b < 3; ++b) {
       const Vec3& p = bodies[b].getBodyOriginLocation(state);
@@ -309,7 +303,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     const double t = n * h;
     checkState(t);
     // Evaluate at the start of the step with the torques applied there: the row's signals.
-    for (int a = 0; a < kAxles; ++a) torque_start[a] = dc ? dc_torque[a] : plant.wheelTorque(a);
+    for (int a = 0; a < kAxles; ++a) torque_start[a] = drive->axleTorque_Nm(a);
     applied = torque_start;
     q0 = state.getQ();
     u0 = state.getU();
@@ -341,15 +335,14 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     substeps = n == steps ? 1 : substepsNeeded(t);  // for the step starting now
     record(t);
     if (n == steps) break;
-    // Advance: lags exactly over the step, mechanics by Heun (sub-stepped if needed).
-    plant.advance(effort_demand, command.data());
-    if (dc) {  // the command (one for all six) sets the generator; each motor follows its own speed
-      std::array<double, kAxles> omega{};
-      for (int a = 0; a < kAxles; ++a) omega[a] = axleSpin(a);
-      generator.advance(command[0], omega, h);
-      for (int a = 0; a < kAxles; ++a) dc_torque[a] = generator.torque_Nm(a);
-    }
-    for (int a = 0; a < kAxles; ++a) torque_end[a] = dc ? dc_torque[a] : plant.wheelTorque(a);
+    // Advance: the power plant's lag and the drive over the step (the drive sees the axle speeds
+    // at its start), mechanics by Heun (sub-stepped if needed).
+    plant.advance(effort_demand);
+    for (int c = 0; c < control->controllers(); ++c) group_command[c] = command[control->groups()[c].front()];
+    std::array<double, kAxles> omega{};
+    for (int a = 0; a < kAxles; ++a) omega[a] = axleSpin(a);
+    drive->advance(group_command.data(), omega.data(), h);
+    for (int a = 0; a < kAxles; ++a) torque_end[a] = drive->axleTorque_Nm(a);
     const double hs = h / substeps;
     std::array<double, kAxles> Ta = torque_start, Tb{};
     for (int j = 0; j < substeps; ++j) {

@@ -12,6 +12,7 @@
 #include "core/creep_step_guard.h"
 #include "core/heun.h"
 #include "model/traction_channels.h"
+#include "powertrain/drive_table.h"
 
 namespace locosim {
 namespace {
@@ -40,11 +41,13 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
 
   ChannelLayout layout;
   const TractionChannels ch(layout, 1);
+  const std::unique_ptr<TractionDrive> drive = makeTractionDrive(sc.drive, {{0}}, 1);
+  drive->declareChannels(layout);
   sink.begin(layout);
   sink.setAttribute("/friction", "condition_names", sc.friction.namesList(","));
   std::vector<double> row(layout.rowSize(), 0.0);
 
-  PowerPlant plant(sc.power_plant, axles, /*drives=*/1, r, h);
+  PowerPlant plant(sc.power_plant, axles, r, h);
   PiSlipController controller(sc.control.gains, sim.controlPeriod_s());
   CreepTarget target = sc.control.creep_target;
   AdhesionOptimumCache optimum;
@@ -111,6 +114,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     row[ch.mu_max] = optimum.get(wheel_load, V, sample.condition, sc.contact, friction[sample.condition]).coefficient;
     row[ch.active] = controller.active() ? 1.0 : 0.0;
     row[ch.torque_reduction] = reduction;
+    drive->writeChannels(row.data());
     sink.appendRow(row.data());
   };
 
@@ -131,7 +135,6 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   };
 
   const long long progress_every = std::max<long long>(1, steps / 200);
-  std::array<double, 1> commands{0.0};
   for (long long n = 0; n < steps; ++n) {
     const double t = n * h;
     if (n % sim.control_every_steps == 0) {
@@ -144,14 +147,14 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
       const double creep_estimate = estimateCreep(x[kOmega] * r, V, sim.creep_speed_floor_m_s);
       reduction = sc.control.enabled ? controller.update(creep_target, creep_estimate, plant.referenceTorque()) : 0.0;
       torque_command = plant.limitTorque(plant.referenceTorque() + reduction);
-      commands[0] = torque_command;
     }
     checkState(t, x);
-    torque_start = plant.wheelTorque(0);
+    torque_start = drive->axleTorque_Nm(0);
     reference_start = plant.referenceTorque();
     const State x_start = x;
-    plant.advance(effort_demand, commands.data());
-    torque_end = plant.wheelTorque(0);
+    plant.advance(effort_demand);
+    drive->advance(&torque_command, &x[kOmega], h);
+    torque_end = drive->axleTorque_Nm(0);
     const int substeps = substepsFor(t, constant_speed ? sc.initial_speed_m_s : x[kSpeed]);
     const double hs = h / substeps;
     for (int j = 0; j < substeps; ++j) {
@@ -170,7 +173,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   }
   // Final row: the contact at the end state.
   const double t_end = steps * h;
-  torque_start = torque_a = plant.wheelTorque(0);
+  torque_start = torque_a = drive->axleTorque_Nm(0);
   reference_start = plant.referenceTorque();
   take_sample = true;
   State unused{};

@@ -71,7 +71,6 @@ class InductionDrive : public TractionDrive {
   InductionDriveParameters p_;
   InductionMotor motor_;
   AxleGroups groups_;
-  double motor_lag_s_;
   std::vector<FirstOrderLag> command_lag_;
   std::vector<InverterState> inverters_;
   std::vector<MotorOperatingPoint> motors_;

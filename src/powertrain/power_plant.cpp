@@ -6,15 +6,13 @@
 
 namespace locosim {
 
-PowerPlant::PowerPlant(const PowerPlantParameters& parameters, int motorised_axles, int drives,
-                       double wheel_radius_m, double step_s)
+PowerPlant::PowerPlant(const PowerPlantParameters& parameters, int motorised_axles, double wheel_radius_m,
+                       double step_s)
     : parameters_(parameters),
       wheel_radius_m_(wheel_radius_m),
       motorised_axles_(motorised_axles),
-      alternator_(parameters.alternator_lag_s),
-      motors_(drives, FirstOrderLag(parameters.motor_lag_s)) {
+      alternator_(parameters.alternator_lag_s) {
   alternator_.setStep(step_s);
-  for (auto& motor : motors_) motor.setStep(step_s);
 }
 
 double PowerPlant::demandedEffort(double notch, double speed_m_s) const {
@@ -30,9 +28,6 @@ double PowerPlant::limitTorque(double torque_Nm) const {
   return std::clamp(torque_Nm, 0.0, parameters_.motor_torque_limit_Nm);
 }
 
-void PowerPlant::advance(double effort_N, const double* torque_commands_Nm) {
-  alternator_.advanceFixed(effort_N * wheel_radius_m_ / motorised_axles_);
-  for (std::size_t i = 0; i < motors_.size(); ++i) motors_[i].advanceFixed(torque_commands_Nm[i]);
-}
+void PowerPlant::advance(double effort_N) { alternator_.advanceFixed(effort_N * wheel_radius_m_ / motorised_axles_); }
 
 }  // namespace locosim

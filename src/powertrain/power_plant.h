@@ -1,14 +1,13 @@
-// locosim — diesel-electric power plant of the AC locomotive (SPEC §3).
-// Owns the chain from driver's notch to torque at each motorised wheelset:
+// locosim — diesel-electric power plant of the locomotive (SPEC §3).
+// Owns the chain from driver's notch to the reference torque of each motorised wheelset:
 //   notch, speed → tractive effort F_t (6.4/6.5), optionally capped by a speed governor
 //   → per-axle torque demand F_t·r/n_m → diesel–alternator lag τ1 (6.6) → reference T_ref
-//   (the traction controller adds its ΔT ≤ 0 here) → torque limiter [0, T_max]
-//   → inverter + motor lag τ2 (6.7) → realised wheel torque T_wheels.
+//   (the traction controller adds its ΔT ≤ 0 here) → torque limiter [0, T_max].
+// The drive (powertrain/traction_drive.h) turns the limited command into axle torque.
 // Torques are at the axle (wheel side of the gearbox) [N·m].
 #pragma once
 
 #include <limits>
-#include <vector>
 
 #include "powertrain/first_order_lag.h"
 #include "powertrain/tractive_effort.h"
@@ -18,7 +17,7 @@ namespace locosim {
 struct PowerPlantParameters {
   TractiveEffortCurve curve;
   double alternator_lag_s = 0.8;         ///< τ1 [s]
-  double motor_lag_s = 0.033;            ///< τ2 [s]
+  double motor_lag_s = 0.033;            ///< τ2 of the drive's torque response (6.7) [s]
   double motor_torque_limit_Nm = 0.0;    ///< torque limiter, per axle [N·m]
   /// Speed governor: the effort falls linearly to zero over `speed_limit_band_m_s` below
   /// `speed_limit_m_s`, so the train settles just under the limit. Infinite = no governor.
@@ -28,25 +27,19 @@ struct PowerPlantParameters {
 
 class PowerPlant {
  public:
-  /// `motorised_axles` n_m share the effort; `drives` inverter + motor lags are modelled
-  /// (the single-wheelset model models one drive standing for all n_m).
-  PowerPlant(const PowerPlantParameters& parameters, int motorised_axles, int drives, double wheel_radius_m,
-             double step_s);
+  /// `motorised_axles` n_m share the effort.
+  PowerPlant(const PowerPlantParameters& parameters, int motorised_axles, double wheel_radius_m, double step_s);
 
   /// Tractive effort the power plant asks for at the rail [N] (curve × governor).
   double demandedEffort(double notch, double speed_m_s) const;
   /// Torque limiter applied to a commanded torque [N·m].
   double limitTorque(double torque_Nm) const;
 
-  /// Advances one fixed step: the alternator lag towards `effort_N`·r/n_m, and each motor lag
-  /// towards its entry in `torque_commands_Nm` (size = drives).
-  void advance(double effort_N, const double* torque_commands_Nm);
+  /// Advances one fixed step: the alternator lag towards `effort_N`·r/n_m.
+  void advance(double effort_N);
 
   /// Output of the diesel–alternator lag: reference torque per axle before control [N·m].
   double referenceTorque() const { return alternator_.output(); }
-  /// Realised torque of drive i [N·m].
-  double wheelTorque(int drive) const { return motors_[drive].output(); }
-  int drives() const { return static_cast<int>(motors_.size()); }
   const PowerPlantParameters& parameters() const { return parameters_; }
 
  private:
@@ -54,7 +47,6 @@ class PowerPlant {
   double wheel_radius_m_;
   int motorised_axles_;
   FirstOrderLag alternator_;
-  std::vector<FirstOrderLag> motors_;
 };
 
 }  // namespace locosim

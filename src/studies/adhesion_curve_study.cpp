@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "io/config_node.h"
+#include "io/drive_config.h"
 
 namespace locosim {
 namespace {
@@ -52,6 +53,58 @@ double steadyCreep(const AdhesionCurveStudy& st, const DcSeriesMotor& motor, dou
   return 0.5 * (lo + hi);
 }
 
+/// The bogie inverter (ac_induction) in equilibrium with its reference axle at creep `s_ref`:
+/// the command is found by bisection (the reference axle's torque rises with it); for each
+/// command the other two axles settle, Gauss–Seidel, each at the creep where its motor torque
+/// has fallen to its adhesion torque (unique: the motor torque falls much faster with the
+/// axle's speed than the adhesion torque can). `creep` holds the previous point's creeps as
+/// the first guess and returns this point's; false if the inverter cannot reach s_ref.
+bool inductionEquilibrium(const AdhesionCurveStudy& st, InductionDrive& drive, int reference, double s_ref,
+                          std::vector<double>& creep) {
+  const double r = st.wheel_radius_m, V = st.speed_m_s;
+  std::vector<double> speed(3);
+  for (int a = 0; a < 3; ++a) speed[a] = V * (1.0 + creep[a]) / r;
+  creep[reference] = s_ref;
+  speed[reference] = V * (1.0 + s_ref) / r;
+  const double wanted = axleForce(st, st.axle_loads_N[reference], s_ref) * r;
+  auto settleOthers = [&](double command) {
+    for (int sweep = 0; sweep < 8; ++sweep) {
+      double moved = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        if (a == reference) continue;
+        auto excess = [&](double s) {
+          speed[a] = V * (1.0 + s) / r;
+          drive.settle(0, command, speed.data());
+          return drive.axleTorque_Nm(a) - axleForce(st, st.axle_loads_N[a], s) * r;
+        };
+        double lo = -0.2, hi = 1.0;
+        for (int i = 0; i < 50; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (excess(mid) > 0.0 ? lo : hi) = mid;
+        }
+        moved = std::max(moved, std::fabs(0.5 * (lo + hi) - creep[a]));
+        creep[a] = 0.5 * (lo + hi);
+        speed[a] = V * (1.0 + creep[a]) / r;
+      }
+      if (moved < 1e-9) break;
+    }
+    drive.settle(0, command, speed.data());
+    return drive.axleTorque_Nm(reference) - wanted;
+  };
+  double lo = 0.0, hi = std::max(wanted, 1.0);
+  for (int i = 0; settleOthers(hi) < 0.0; ++i) {
+    if (i == 12) return false;  // beyond what the inverter can give (current limit)
+    lo = hi;
+    hi *= 2.0;
+  }
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (settleOthers(mid) < 0.0 ? lo : hi) = mid;
+  }
+  settleOthers(0.5 * (lo + hi));
+  return true;
+}
+
 }  // namespace
 
 AdhesionCurveStudy loadAdhesionCurveStudy(const std::string& path) {
@@ -80,6 +133,7 @@ AdhesionCurveStudy loadAdhesionCurveStudy(const std::string& path) {
       dc.number("saturated_flux_constant_Nm_per_A", NumberRule::above(0.0, 1e4, "N*m/A at the axle"));
   st.motor.knee_current_A = dc.number("knee_current_A", NumberRule::above(0.0, 1e5, "A"));
   st.motor.resistance_ohm = dc.number("resistance_ohm", NumberRule::above(0.0, 10.0, "ohm"));
+  readInductionDrive(root.child("induction_drive"), st.induction);
   const ConfigNode sweep = root.child("reference_creep");
   st.creep_min = sweep.number("min", NumberRule::between(0.0, 1.0, "1"));
   st.creep_max = sweep.number("max", NumberRule::above(0.0, 1.0, "1"));
@@ -94,13 +148,29 @@ std::vector<AdhesionCurvePoint> runAdhesionCurveStudy(const AdhesionCurveStudy& 
   const int reference = static_cast<int>(std::min_element(st.axle_loads_N.begin(), st.axle_loads_N.end()) -
                                          st.axle_loads_N.begin());
   const double r = st.wheel_radius_m;
+  InductionDrive drive(st.induction, {{0, 1, 2}}, 3, 0.0);
+  std::vector<double> induction_creep(3, 0.0);
   std::vector<AdhesionCurvePoint> points;
   const long long n = static_cast<long long>(std::floor((st.creep_max - st.creep_min) / st.creep_step + 1e-9));
   for (long long k = 0; k <= n; ++k) {
     AdhesionCurvePoint p;
     p.reference_creep = st.creep_min + k * st.creep_step;
     const double F_ref = axleForce(st, st.axle_loads_N[reference], p.reference_creep);
-    p.ac_bogie_N = 3.0 * F_ref;
+    p.ac_bogie_torque_source_N = 3.0 * F_ref;
+    if (inductionEquilibrium(st, drive, reference, p.reference_creep, induction_creep)) {
+      p.induction_creep = induction_creep;
+      for (int a = 0; a < 3; ++a) {
+        p.ac_bogie_induction_N += axleForce(st, st.axle_loads_N[a], induction_creep[a]);
+        p.induction_torque_Nm.push_back(drive.axleTorque_Nm(a));
+      }
+      p.induction_frequency_Hz = drive.inverter(0).stator_frequency_Hz;
+    } else {
+      p.ac_bogie_induction_N = std::nan("");
+      p.induction_creep.assign(3, std::nan(""));
+      p.induction_torque_Nm.assign(3, std::nan(""));
+      p.induction_frequency_Hz = std::nan("");
+      induction_creep.assign(3, p.reference_creep);
+    }
     for (double load : st.axle_loads_N) p.ac_individual_N += axleForce(st, load, p.reference_creep);
     // DC: the voltage that holds the reference axle at s_ref, then every axle on it.
     const double omega_ref = st.speed_m_s * (1.0 + p.reference_creep) / r;

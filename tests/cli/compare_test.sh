@@ -12,17 +12,17 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 sed -e 's/  duration_s: 120.0 /  duration_s: 3.0 /' -e "s|file: ../models/|file: $source_dir/models/|" \
   "$source_dir/configs/acceleration_comparison.yaml" >"$work/short.yaml"
 
-"$locosim" compare "$work/short.yaml" --variants wheel:ac_inverter,axle:ac_inverter -o "$work/out" >"$work/log" 2>&1
+"$locosim" compare "$work/short.yaml" --variants wheel:ac_torque_source,axle:ac_torque_source -o "$work/out" >"$work/log" 2>&1
 [ $? -eq 2 ] || fail "unknown configuration must exit 2"
 grep -qF "'wheel' is not a control configuration; valid are: locomotive, bogie, axle" "$work/log" || { fail "message"; cat "$work/log"; }
 
-"$locosim" compare "$work/short.yaml" --variants axle:dc_series_parallel,axle:ac_inverter -o "$work/out" >"$work/log" 2>&1
+"$locosim" compare "$work/short.yaml" --variants axle:dc_series_parallel,axle:ac_torque_source -o "$work/out" >"$work/log" 2>&1
 [ $? -eq 2 ] || fail "axle control with one DC generator must exit 2"
 grep -qF "only locomotive control (one command to the generator) makes physical sense" "$work/log" || { fail "dc message"; cat "$work/log"; }
 
-"$locosim" compare "$work/short.yaml" --variants locomotive:dc_series_parallel,bogie:ac_inverter -o "$work/out" --no-plot \
+"$locosim" compare "$work/short.yaml" --variants locomotive:dc_series_parallel,bogie:ac_torque_source -o "$work/out" --no-plot \
   >"$work/log" 2>&1 || { fail "short comparison"; cat "$work/log"; }
-for f in short_locomotive_dc_series_parallel.h5 short_bogie_ac_inverter.h5 short_summary.csv short_summary.md; do
+for f in short_locomotive_dc_series_parallel.h5 short_bogie_ac_torque_source.h5 short_summary.csv short_summary.md; do
   [ -s "$work/out/$f" ] || fail "missing $f"
 done
 [ "$(wc -l <"$work/out/short_summary.csv")" = 3 ] || fail "summary: expected a header and two rows"

@@ -225,14 +225,14 @@ MemoryResults comparisonVariant(const std::string& configuration, const std::str
     if (at != std::string::npos) text.replace(at, from.size(), to);
   };
   replace("  configuration: axle ", "  configuration: " + configuration + " ");
-  replace("  drive: ac_inverter ", "  drive: " + drive + " ");
+  replace("  drive: ac_induction ", "  drive: " + drive + " ");
   replace("  duration_s: 120.0 ", "  duration_s: 30.0 ");
   return runInMemory(loadScenarioText(text, kConfigs + "acceleration_comparison.yaml"));
 }
 
 TEST(LocomotiveModel, ControlConfigurationsInTheDryPartOfTheAccelerationComparison) {
   struct Variant { const char* configuration; const char* drive; } variants[] = {
-      {"locomotive", "dc_series_parallel"}, {"bogie", "ac_inverter"}, {"axle", "ac_inverter"}};
+      {"locomotive", "dc_series_parallel"}, {"bogie", "ac_torque_source"}, {"axle", "ac_torque_source"}};
   std::vector<double> mean_effort;
   for (const Variant& v : variants) {
     const MemoryResults r = comparisonVariant(v.configuration, v.drive);

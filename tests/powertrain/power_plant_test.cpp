@@ -8,6 +8,7 @@
 #include "powertrain/first_order_lag.h"
 #include "powertrain/notch_schedule.h"
 #include "powertrain/power_plant.h"
+#include "powertrain/torque_source_drive.h"
 #include "powertrain/tractive_effort.h"
 
 namespace locosim {
@@ -68,15 +69,17 @@ TEST(PowerPlant, SharesEffortAmongAxlesThroughTheLags) {
   p.motor_lag_s = 0.033;
   p.motor_torque_limit_Nm = 53350.0;
   const double r = 0.5335;
-  PowerPlant plant(p, 6, 1, r, 1e-3);
+  PowerPlant plant(p, 6, r, 1e-3);
+  TorqueSourceDrive drive({{0}}, 1, p.motor_lag_s);
   const double effort = plant.demandedEffort(8.0, 0.0);
-  double command = 0.0;
+  const double speed = 0.0;
   for (int i = 0; i < 20000; ++i) {  // 20 s: both lags settled
-    command = plant.limitTorque(plant.referenceTorque());
-    plant.advance(effort, &command);
+    const double command = plant.limitTorque(plant.referenceTorque());
+    plant.advance(effort);
+    drive.advance(&command, &speed, 1e-3);
   }
   EXPECT_NEAR(plant.referenceTorque(), 600000.0 * r / 6.0, 1e-6);
-  EXPECT_NEAR(plant.wheelTorque(0), 53350.0, 1e-6);  // the limiter clips 53 350.0 N·m
+  EXPECT_NEAR(drive.axleTorque_Nm(0), 53350.0, 1e-6);  // the limiter clips 53 350.0 N·m
   EXPECT_EQ(plant.limitTorque(-5.0), 0.0);
   EXPECT_EQ(plant.limitTorque(1e9), 53350.0);
 }
@@ -87,7 +90,7 @@ TEST(PowerPlant, SpeedGovernorRemovesEffortAtTheLimit) {
   p.motor_torque_limit_Nm = 1e5;
   p.speed_limit_m_s = 70.0 / 3.6;
   p.speed_limit_band_m_s = 1.0 / 3.6;
-  PowerPlant plant(p, 6, 6, 0.5335, 1e-3);
+  PowerPlant plant(p, 6, 0.5335, 1e-3);
   EXPECT_DOUBLE_EQ(plant.demandedEffort(8.0, 60.0 / 3.6), kCurve.effort(8.0, 60.0 / 3.6));
   EXPECT_NEAR(plant.demandedEffort(8.0, 69.5 / 3.6), 0.5 * kCurve.effort(8.0, 69.5 / 3.6), 1e-6);
   EXPECT_EQ(plant.demandedEffort(8.0, 70.0 / 3.6), 0.0);

@@ -43,22 +43,49 @@ TEST(AdhesionCurveStudy, CurvesHaveTheShapesOfFig64) {
     return std::max_element(points.begin(), points.end(), [&](const auto& a, const auto& b) { return a.*m < b.*m; });
   };
   const auto dc = peakOf(&AdhesionCurvePoint::dc_locomotive_N);
-  const auto bogie = peakOf(&AdhesionCurvePoint::ac_bogie_N);
+  const auto bogie = peakOf(&AdhesionCurvePoint::ac_bogie_torque_source_N);
+  const auto induction = peakOf(&AdhesionCurvePoint::ac_bogie_induction_N);
   const auto individual = peakOf(&AdhesionCurvePoint::ac_individual_N);
-  std::printf("[fig 6.4] peaks: DC %.1f kN at %.3f, AC bogie %.1f kN at %.3f, AC individual %.1f kN at %.3f\n",
-              dc->dc_locomotive_N / 1e3, dc->reference_creep, bogie->ac_bogie_N / 1e3, bogie->reference_creep,
+  std::printf("[fig 6.4] peaks: DC %.1f kN at %.3f, AC bogie induction %.1f kN at %.3f, AC bogie torque source "
+              "%.1f kN at %.3f, AC individual %.1f kN at %.3f\n",
+              dc->dc_locomotive_N / 1e3, dc->reference_creep, induction->ac_bogie_induction_N / 1e3,
+              induction->reference_creep, bogie->ac_bogie_torque_source_N / 1e3, bogie->reference_creep,
               individual->ac_individual_N / 1e3, individual->reference_creep);
   // AC individual control reaches the highest effort: each axle at its own optimum.
   EXPECT_GE(individual->ac_individual_N, dc->dc_locomotive_N);
-  EXPECT_GE(individual->ac_individual_N, bogie->ac_bogie_N);
+  EXPECT_GE(individual->ac_individual_N, bogie->ac_bogie_torque_source_N);
+  EXPECT_GE(individual->ac_individual_N, induction->ac_bogie_induction_N);
   // AC bogie control is three times the lightest axle: a plateau (within 2 %) around its peak.
   double lo = 1e12, hi = 0.0;
   for (const auto& p : points)
-    if (p.reference_creep >= 0.04 && p.reference_creep <= 0.08) { lo = std::min(lo, p.ac_bogie_N); hi = std::max(hi, p.ac_bogie_N); }
+    if (p.reference_creep >= 0.04 && p.reference_creep <= 0.08) { lo = std::min(lo, p.ac_bogie_torque_source_N); hi = std::max(hi, p.ac_bogie_torque_source_N); }
   EXPECT_LT((hi - lo) / hi, 0.02);
   // The DC curve falls after its peak.
   EXPECT_LT(points.back().dc_locomotive_N, 0.9 * dc->dc_locomotive_N);
   EXPECT_GT(points.back().reference_creep, dc->reference_creep);
+}
+
+TEST(AdhesionCurveStudy, InductionOperatingPointsBalanceMotorAndAdhesionTorque) {
+  const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
+  const auto points = runAdhesionCurveStudy(st);
+  int checked = 0;
+  for (std::size_t k = 5; k < points.size(); k += 20) {
+    const auto& p = points[k];
+    if (std::isnan(p.ac_bogie_induction_N)) continue;
+    ++checked;
+    // In equilibrium every axle's motor torque equals the adhesion torque at its own creep.
+    for (int a = 0; a < 3; ++a) {
+      const double adhesion_torque = axleForce(st, st.axle_loads_N[a], p.induction_creep[a]) * st.wheel_radius_m;
+      EXPECT_NEAR(p.induction_torque_Nm[a], adhesion_torque, 1e-3 * adhesion_torque + 1.0)
+          << "axle " << a + 1 << " at s_ref " << p.reference_creep;
+    }
+    EXPECT_DOUBLE_EQ(p.induction_creep[0], p.reference_creep);  // axle 1 is the lightest
+    // The heavier axles run at less creep, and carry more torque.
+    EXPECT_GE(p.induction_creep[0], p.induction_creep[1]);
+    EXPECT_GE(p.induction_creep[1], p.induction_creep[2]);
+    EXPECT_LE(p.induction_torque_Nm[0], p.induction_torque_Nm[2]);
+  }
+  EXPECT_GT(checked, 5);
 }
 
 }  // namespace
