@@ -53,11 +53,6 @@ class DcGeneratorDrive : public TractionDrive {
   /// max_motor_current_A that is not > 0, or (series_pairs) pairs that are not three pairs
   /// of distinct axles 0…5 covering each axle once.
   DcGeneratorDrive(const DcGeneratorDriveParameters& p, double motor_torque_limit_Nm);
-  /// No per-motor torque limit (only max_motor_current_A): for the step loop that still
-  /// builds this drive directly and limits only the mean command. Use the two-argument form.
-  explicit DcGeneratorDrive(const DcGeneratorDriveParameters& p)
-      : DcGeneratorDrive(p, std::numeric_limits<double>::infinity()) {}
-
   // TractionDrive. group_command_Nm[0] is the mean per-axle torque wanted for the one group.
   /// /drive/generator_voltage [V], /drive/generator_current [A] (sum of the paths' currents),
   /// /drive/motor_current [A] (6 columns, axle 1 first).

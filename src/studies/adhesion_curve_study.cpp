@@ -19,17 +19,6 @@ double axleForce(const AdhesionCurveStudy& st, double load_N, double creep) {
   return 2.0 * polachCreepForce(0.5 * load_N, creep, creep * st.speed_m_s, st.patch, st.friction);
 }
 
-/// Current of a series motor giving torque T (inverse of T = k(I)·I, monotone) [A].
-double currentForTorque(const DcSeriesMotor& motor, double torque_Nm) {
-  double lo = 0.0, hi = 1.0;
-  while (motor.torque(hi) < torque_Nm) hi *= 2.0;
-  for (int i = 0; i < 80; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (motor.torque(mid) < torque_Nm ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 /// Steady creep of an axle whose series motor sits on `voltage_V`: the smallest creep where the
 /// motor torque has fallen to the adhesion torque (the stable operating point).
 double steadyCreep(const AdhesionCurveStudy& st, const DcSeriesMotor& motor, double voltage_V, double load_N) {
@@ -174,7 +163,7 @@ std::vector<AdhesionCurvePoint> runAdhesionCurveStudy(const AdhesionCurveStudy& 
     for (double load : st.axle_loads_N) p.ac_individual_N += axleForce(st, load, p.reference_creep);
     // DC: the voltage that holds the reference axle at s_ref, then every axle on it.
     const double omega_ref = st.speed_m_s * (1.0 + p.reference_creep) / r;
-    const double I_ref = currentForTorque(motor, F_ref * r);
+    const double I_ref = motor.currentForTorque(F_ref * r);
     p.dc_voltage_V = motor.fluxConstant(I_ref) * omega_ref + st.motor.resistance_ohm * I_ref;
     for (std::size_t a = 0; a < st.axle_loads_N.size(); ++a) {
       const double s = static_cast<int>(a) == reference ? p.reference_creep
