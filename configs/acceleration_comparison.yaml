@@ -39,19 +39,9 @@ power_plant:
   motor_lag_s: 0.033
   motor_torque_limit_Nm: 53350
   drive: ac_induction          # ac_induction | ac_torque_source | dc_series_parallel (compare switches it)
-  induction_drive:             # induction motors, one inverter per controlled group (docs/drives.md)
-    pole_pairs: 2                            # 4-pole
-    stator_resistance_ohm: 0.075             # R1 per phase
-    stator_leakage_H: 0.0031                 # L1 sigma
-    magnetising_H: 0.040                     # Lm
-    rotor_resistance_ohm: 0.094              # R2' referred to the stator
-    rotor_leakage_H: 0.0031                  # L2 sigma' referred to the stator
-    rated_flux_Vs: 4.8                       # air-gap flux linkage held below base speed (rms)
-    gear_ratio: 5.3125                       # 85:16
-    gear_efficiency: 0.98
-    max_phase_voltage_V: 1310                # inverter limit, phase rms (2269 V line)
-    max_current_A: 450                       # stator current limit per motor, rms
-    frequency_reference: mean                # rotor speed a group inverter follows: mean | fastest | slowest
+  induction_drive:   # induction motors, one inverter per controlled group (docs/drives.md)
+    file: ../models/ac_induction_drive.yaml  # motor, gear and inverter data
+    frequency_reference: mean   # rotor speed a group inverter follows: mean | fastest | slowest
   dc_drive:                    # series motors in parallel on one generator (docs/control.md):
     saturated_flux_constant_Nm_per_A: 53.6   # k_sat at the axle: 600 kN starting at 1300 A
     knee_current_A: 400                      # magnetisation knee

@@ -36,6 +36,10 @@ power_plant:                   # SPEC.md §3, §6
   alternator_lag_s: 0.8                # tau_1, diesel-alternator [s]
   motor_lag_s: 0.033                   # tau_2, inverter + motor [s]
   motor_torque_limit_Nm: 53350         # per axle = TE_max r / n_m [N m]
+  drive: ac_torque_source              # ac_torque_source (6.7) | ac_induction | dc_series_parallel (docs/drives.md)
+  induction_drive:                     # read and checked always; used with drive: ac_induction
+    file: ../models/ac_induction_drive.yaml   # motor, gear and inverter data
+    frequency_reference: mean          # rotor speed a group inverter follows: mean | fastest | slowest
   notch_schedule:                      # (time, notch), linear between points, held after
     - {time_s: 0.0, notch: 0}
     - {time_s: 2.0, notch: 8}

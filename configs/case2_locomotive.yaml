@@ -41,6 +41,10 @@ power_plant:
   alternator_lag_s: 0.8
   motor_lag_s: 0.033
   motor_torque_limit_Nm: 53350
+  drive: ac_torque_source              # ac_torque_source (6.7) | ac_induction | dc_series_parallel (docs/drives.md)
+  induction_drive:                     # read and checked always; used with drive: ac_induction
+    file: ../models/ac_induction_drive.yaml   # motor, gear and inverter data
+    frequency_reference: mean          # rotor speed a group inverter follows: mean | fastest | slowest
   speed_limit_kmh: 70.0        # speed governor: effort falls to zero over the band below this [km/h]
   speed_limit_band_kmh: 1.0    # [km/h]
   notch_schedule:

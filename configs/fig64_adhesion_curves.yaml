@@ -18,19 +18,9 @@ dc_motor:                           # as dc_drive in acceleration_comparison.yam
   saturated_flux_constant_Nm_per_A: 53.6
   knee_current_A: 400
   resistance_ohm: 0.05
-induction_drive:                    # as in acceleration_comparison.yaml (docs/induction_motor.md)
-  pole_pairs: 2
-  stator_resistance_ohm: 0.075
-  stator_leakage_H: 0.0031
-  magnetising_H: 0.040
-  rotor_resistance_ohm: 0.094
-  rotor_leakage_H: 0.0031
-  rated_flux_Vs: 4.8
-  gear_ratio: 5.3125
-  gear_efficiency: 0.98
-  max_phase_voltage_V: 1310
-  max_current_A: 450
-  frequency_reference: mean         # the bogie inverter follows the mean rotor speed
+induction_drive:   # induction motors, one inverter per controlled group (docs/drives.md)
+  file: ../models/ac_induction_drive.yaml  # motor, gear and inverter data
+  frequency_reference: mean   # rotor speed a group inverter follows: mean | fastest | slowest
 reference_creep:                    # the sweep: creep of the reference (lightest) axle [-]
   min: 0.0
   max: 0.4

@@ -2,11 +2,17 @@
 #include "io/drive_config.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace locosim {
 
-void readInductionDrive(const ConfigNode& node, InductionDriveParameters& p) {
+namespace {
+
+/// The motor, gear and inverter data of an induction drive, from a mapping.
+void readInductionData(const ConfigNode& node, InductionDriveParameters& p) {
   InductionMotorParameters& m = p.motor;
   m.pole_pairs = static_cast<int>(node.integer("pole_pairs", 1, 12));
   m.stator_resistance_ohm = node.number("stator_resistance_ohm", NumberRule::above(0.0, 10.0, "ohm per phase"));
@@ -19,6 +25,24 @@ void readInductionDrive(const ConfigNode& node, InductionDriveParameters& p) {
   p.gear_efficiency = node.number("gear_efficiency", NumberRule::above(0.0, 1.0, "1"));
   p.max_phase_voltage_V = node.number("max_phase_voltage_V", NumberRule::above(0.0, 1e5, "V, phase rms"));
   p.max_current_A = node.number("max_current_A", NumberRule::above(0.0, 1e5, "A, phase rms per motor"));
+}
+
+}  // namespace
+
+void readInductionDrive(const ConfigNode& node, InductionDriveParameters& p) {
+  if (node.has("file")) {  // the data in a drive file (models/ac_induction_drive.yaml), read as strictly
+    const std::string file = node.text("file");
+    const std::filesystem::path base = std::filesystem::path(node.fileName()).parent_path();
+    const std::string path = (base / file).lexically_normal().string();
+    if (!std::filesystem::exists(path)) node.fail("file", "names no file (looked for " + path + ")");
+    const ConfigNode data = ConfigNode::loadFile(path);
+    readInductionData(data, p);
+    data.rejectUnknownKeys();
+    std::ifstream in(path);
+    p.data_file_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } else {
+    readInductionData(node, p);
+  }
   const std::string reference = node.choice("frequency_reference", "mean", {"mean", "fastest", "slowest"});
   p.frequency_reference = reference == "fastest"   ? FrequencyReference::Fastest
                           : reference == "slowest" ? FrequencyReference::Slowest

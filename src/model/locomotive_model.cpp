@@ -127,6 +127,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   const std::unique_ptr<TractionDrive> drive = makeTractionDrive(sc.drive, control->groups(), kAxles);
   drive->declareChannels(layout);
   sink.begin(layout);
+  drive->writeAttributes(sink);
   sink.setAttribute("/friction", "condition_names", sc.friction.namesList(","));
   sink.setAttribute("/model", "axle_x", d.axleX_m(), "m");
   sink.setAttribute("/model", "coupler_height", {d.coupler().point.z}, "m");

@@ -44,6 +44,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   const std::unique_ptr<TractionDrive> drive = makeTractionDrive(sc.drive, {{0}}, 1);
   drive->declareChannels(layout);
   sink.begin(layout);
+  drive->writeAttributes(sink);
   sink.setAttribute("/friction", "condition_names", sc.friction.namesList(","));
   std::vector<double> row(layout.rowSize(), 0.0);
 

@@ -136,4 +136,15 @@ void DcGeneratorDrive::writeChannels(double* row) const {
   for (int m = 0; m < kMotors; ++m) row[ch_motor_current_ + m] = current_[m];
 }
 
+void DcGeneratorDrive::writeAttributes(ResultSink& sink) const {
+  sink.setAttribute("/drive", "name", "dc_series_parallel");
+  sink.setAttribute("/drive", "connection", dcConnectionName(p_.connection));
+  std::string paths;
+  for (const auto& path : paths_) {
+    paths += paths.empty() ? "" : "; ";
+    for (std::size_t i = 0; i < path.size(); ++i) paths += (i ? "+" : "") + std::to_string(path[i] + 1);
+  }
+  sink.setAttribute("/drive", "paths", paths);
+}
+
 }  // namespace locosim

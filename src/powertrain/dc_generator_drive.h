@@ -60,6 +60,8 @@ class DcGeneratorDrive : public TractionDrive {
   void advance(const double* group_command_Nm, const double* axle_speed_rad_s, double step_s) override;
   double axleTorque_Nm(int axle) const override { return torque_[axle]; }
   void writeChannels(double* row) const override;
+  /// /drive@name, /drive@connection and, in series_pairs, /drive@paths ("1+2; 3+4; 5+6").
+  void writeAttributes(ResultSink& sink) const override;
 
   /// One step of `step_s`: the excitation regulator aims at targetVoltage(command, ω) and the
   /// generator voltage follows with its lag; then every path's current and every motor's

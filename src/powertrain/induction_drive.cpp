@@ -62,6 +62,18 @@ void InductionDrive::writeChannels(double* row) const {
   }
 }
 
+void InductionDrive::writeAttributes(ResultSink& sink) const {
+  sink.setAttribute("/drive", "name", "ac_induction");
+  sink.setAttribute("/drive", "frequency_reference", frequencyReferenceName(p_.frequency_reference));
+  std::string groups;
+  for (const auto& group : groups_) {
+    groups += groups.empty() ? "" : "; ";
+    for (std::size_t i = 0; i < group.size(); ++i) groups += (i ? "," : "") + std::to_string(group[i] + 1);
+  }
+  sink.setAttribute("/drive", "inverter_axles", groups);
+  if (!p_.data_file_text.empty()) sink.setAttribute("/drive", "data_file_text", p_.data_file_text);
+}
+
 void InductionDrive::advance(const double* group_command_Nm, const double* axle_speed_rad_s, double step_s) {
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const double command = command_lag_[g].advance(group_command_Nm[g], step_s);

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "powertrain/first_order_lag.h"
@@ -36,6 +37,7 @@ struct InductionDriveParameters {
   double max_phase_voltage_V = 0.0;       ///< inverter output limit, phase rms [V]
   double max_current_A = 0.0;             ///< stator current limit per motor, rms [A]
   FrequencyReference frequency_reference = FrequencyReference::Mean;
+  std::string data_file_text;             ///< the drive file the data came from, if any (for results)
 };
 
 /// Text names of FrequencyReference: "mean", "fastest", "slowest".
@@ -50,6 +52,7 @@ class InductionDrive : public TractionDrive {
   void advance(const double* group_command_Nm, const double* axle_speed_rad_s, double step_s) override;
   double axleTorque_Nm(int axle) const override { return axle_torque_[axle]; }
   void writeChannels(double* row) const override;
+  void writeAttributes(ResultSink& sink) const override;
 
   /// One inverter's steady state at once (no lag): `torque_command_Nm` at each axle of
   /// group `group`, axle speeds `axle_speed_rad_s` (all axles). Used by advance() after the

@@ -21,6 +21,7 @@ class TorqueSourceDrive : public TractionDrive {
   void advance(const double* group_command_Nm, const double* axle_speed_rad_s, double step_s) override;
   double axleTorque_Nm(int axle) const override { return lags_[axle].output(); }
   void writeChannels(double*) const override {}
+  void writeAttributes(ResultSink& sink) const override { sink.setAttribute("/drive", "name", "ac_torque_source"); }
 
  private:
   std::vector<int> group_of_axle_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/channel_layout.h"
+#include "io/result_sink.h"
 
 namespace locosim {
 
@@ -33,6 +34,8 @@ class TractionDrive {
   virtual double axleTorque_Nm(int axle) const = 0;
   /// Fills the drive's channels in `row` with its state after the last advance.
   virtual void writeChannels(double* row) const = 0;
+  /// Writes what describes the drive (its data, its topology) as attributes of /drive.
+  virtual void writeAttributes(ResultSink&) const {}
 };
 
 }  // namespace locosim

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <string>
 
+#include "io/config_node.h"
+#include "io/drive_config.h"
 #include "powertrain/induction_drive.h"
 
 namespace locosim {
@@ -15,14 +18,11 @@ namespace {
 
 constexpr double kRadius = 0.5335, kPi = 3.14159265358979323846;
 
-// The data of configs/acceleration_comparison.yaml (docs/induction_motor.md derives them).
+// The reference drive of the configs, models/ac_induction_drive.yaml (docs/induction_motor.md
+// derives its data).
 InductionDriveParameters referenceDrive(FrequencyReference reference = FrequencyReference::Mean) {
   InductionDriveParameters p;
-  p.motor = {2, 0.075, 0.0031, 0.040, 0.094, 0.0031, 4.8};
-  p.gear_ratio = 85.0 / 16.0;
-  p.gear_efficiency = 0.98;
-  p.max_phase_voltage_V = 1310.0;
-  p.max_current_A = 450.0;
+  readInductionDrive(ConfigNode::loadFile(std::string(LOCOSIM_SOURCE_DIR) + "/models/ac_induction_drive.yaml"), p);
   p.frequency_reference = reference;
   return p;
 }
