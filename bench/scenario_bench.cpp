@@ -45,8 +45,13 @@ class DiscardingSink : public locosim::ResultSink {
   void commit() override {}
 };
 
-void runWithoutOutput(benchmark::State& state, const char* config) {
-  const locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
+/// `drive` and `configuration`, when given, replace the config's power_plant.drive and
+/// control.configuration (the drive data sections are in the configs).
+void runWithoutOutput(benchmark::State& state, const char* config, const char* drive = nullptr,
+                      const char* configuration = nullptr) {
+  locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
+  if (drive) scenario.drive.name = drive;
+  if (configuration) scenario.control.configuration = configuration;
   double simulated = 0.0, wall = 0.0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
@@ -65,6 +70,18 @@ BENCHMARK(BM_Case2Acceleration_NoOutput)->Unit(benchmark::kMillisecond);
 // single-threaded; with HDF5 output the writer thread overlaps the file I/O.
 void BM_Case1Locomotive_SingleThread(benchmark::State& state) { runWithoutOutput(state, "case1_locomotive.yaml"); }
 BENCHMARK(BM_Case1Locomotive_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The same with induction motors: one inverter per axle, and one per bogie (equal setup cost;
+// the bogie inverters solve their group's shared stator frequency every step).
+void BM_Case1Locomotive_AcInductionAxle_SingleThread(benchmark::State& state) {
+  runWithoutOutput(state, "case1_locomotive.yaml", "ac_induction", "axle");
+}
+BENCHMARK(BM_Case1Locomotive_AcInductionAxle_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_Case1Locomotive_AcInductionBogie_SingleThread(benchmark::State& state) {
+  runWithoutOutput(state, "case1_locomotive.yaml", "ac_induction", "bogie");
+}
+BENCHMARK(BM_Case1Locomotive_AcInductionBogie_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_Case1Locomotive_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_locomotive.yaml"); }
 BENCHMARK(BM_Case1Locomotive_Hdf5)->Unit(benchmark::kMillisecond)->Iterations(2);

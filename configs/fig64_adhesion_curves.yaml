@@ -3,11 +3,11 @@
 # Run: locosim study configs/fig64_adhesion_curves.yaml  → results/fig64_adhesion_curves.{csv,png}
 # The bogie is the front bogie of the full Co-Co model under full effort at 20 km/h on dry
 # rail (case1_locomotive, axles 1–3 at 4–6 s): its axle loads carry the weight transfer.
-description: "Fig 6.4: one bogie's tractive effort vs creep, dry, 20 km/h, axle loads 188/213/235 kN"
+description: "Fig 6.4: one bogie's tractive effort vs creep, dry, 20 km/h, axle loads 188/213/240 kN"
 study: adhesion_curves
 speed_kmh: 20.0                     # [km/h]
 wheel_radius_m: 0.5335              # [m]
-axle_loads_N: [188300, 213400, 234700]   # axles 1, 2, 3 [N] (case1_locomotive, dry, 4–6 s)
+axle_loads_N: [188200, 213400, 240100]   # axles 1, 2, 3 [N]: case1_locomotive, dry, mean over 4–6 s (a test checks them)
 condition: dry                      # built-in friction condition (SPEC Table 6.2)
 contact:                            # SPEC §6
   semi_axis_a_m: 0.0052

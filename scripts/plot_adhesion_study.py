@@ -2,9 +2,11 @@
 """locosim — plot the adhesion-curve study (SPEC Fig 6.4) from its CSV.
 
 Owns: drawing the tractive effort of one three-axle bogie against the creep of its
-reference axle for DC locomotive control, AC bogie control and AC individual-axle
-control (the CSV `locosim study configs/fig64_adhesion_curves.yaml` writes), with each
-curve's peak marked, and the DC axles' own creeps in a second panel. What it shares
+reference axle for DC locomotive control, AC bogie control (induction motors on one
+inverter, and the equal-torque idealisation) and AC individual-axle control (the CSV
+`locosim study configs/fig64_adhesion_curves.yaml` writes), with each curve's peak
+marked, and the axles' own creeps under the DC and the induction bogie drive in a
+second panel. What it shares
 with the other scripts (errors, atomic PNG output) is in locosim_plotting.py.
 
 Usage: scripts/plot_adhesion_study.py STUDY.csv [-o OUT.png] [--title TEXT]
@@ -24,8 +26,9 @@ import numpy as np  # noqa: E402
 
 import locosim_plotting as lp  # noqa: E402
 
-CURVES = [("dc_locomotive_kN", "DC, locomotive control", "tab:red"),
-          ("ac_bogie_kN", "AC, bogie control", "tab:blue"),
+CURVES = [("dc_locomotive_kN", "DC, locomotive control (series motors on one generator)", "tab:red"),
+          ("ac_bogie_induction_kN", "AC, bogie control (induction motors on one inverter)", "tab:blue"),
+          ("ac_bogie_torque_source_kN", "AC, bogie control (equal-torque idealisation)", "tab:cyan"),
           ("ac_individual_kN", "AC, individual-axle control", "tab:green")]
 
 
@@ -36,7 +39,8 @@ def read_csv(path):
         data = np.genfromtxt(path, delimiter=",", names=True)
     except ValueError as exc:
         raise lp.ResultError(f"{path}: not a study CSV ({exc})")
-    needed = ["reference_creep"] + [c[0] for c in CURVES] + ["dc_creep_axle1", "dc_creep_axle2", "dc_creep_axle3"]
+    needed = (["reference_creep"] + [c[0] for c in CURVES] + [f"dc_creep_axle{k}" for k in (1, 2, 3)]
+              + [f"induction_creep_axle{k}" for k in (1, 2, 3)])
     missing = [n for n in needed if data.dtype.names is None or n not in data.dtype.names]
     if missing:
         raise lp.ResultError(f"{path}: missing column(s) {', '.join(missing)}")
@@ -48,22 +52,22 @@ def draw(data, title):
     s = data["reference_creep"]
     for column, label, colour in CURVES:
         y = data[column]
-        ax.plot(s, y, color=colour, lw=2, label=label)
-        k = int(np.argmax(y))
+        k = int(np.nanargmax(y))
+        ax.plot(s, y, color=colour, lw=2, label=f"{label}: peak {y[k]:.1f} kN at {s[k]:.3f}")
         ax.plot(s[k], y[k], "o", color=colour)
-        ax.annotate(f"{y[k]:.1f} kN at {s[k]:.3f}", (s[k], y[k]), textcoords="offset points", xytext=(6, 6),
-                    color=colour, fontsize=9)
     ax.set_xlabel("creep of the reference (lightest) axle [1]")
     ax.set_ylabel("tractive effort of the bogie [kN]")
     ax.set_title("Bogie tractive effort against creep")
     ax.grid(alpha=0.3)
     ax.set_ylim(bottom=0)
     ax.legend(loc="lower right")
-    for k, colour in enumerate(["tab:red", "tab:orange", "tab:olive"]):
-        ax_creep.plot(s, data[f"dc_creep_axle{k + 1}"], color=colour, label=f"axle {k + 1}")
+    for k, style in enumerate(["-", "--", ":"]):
+        ax_creep.plot(s, data[f"dc_creep_axle{k + 1}"], color="tab:red", ls=style, label=f"DC, axle {k + 1}")
+        ax_creep.plot(s, data[f"induction_creep_axle{k + 1}"], color="tab:blue", ls=style,
+                      label=f"AC induction bogie, axle {k + 1}")
     ax_creep.set_xlabel("creep of the reference axle [1]")
-    ax_creep.set_ylabel("axle creep under DC locomotive control [1]")
-    ax_creep.set_title("DC: each series motor finds its own creep")
+    ax_creep.set_ylabel("axle creep [1]")
+    ax_creep.set_title("Each motor on a common supply finds its own creep")
     ax_creep.grid(alpha=0.3)
     ax_creep.legend(loc="upper left")
     fig.suptitle(title or "Adhesion-curve study")

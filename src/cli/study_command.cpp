@@ -65,7 +65,7 @@ int studyCommand(const StudyOptions& options) {
       return std::isnan(a.*member) || (!std::isnan(b.*member) && a.*member < b.*member);
     });
     const double last = points.back().*member;
-    std::printf("  %-22s peak %.1f kN at reference creep %.3f; at %.3f: %.1f kN (%+.1f %% from the peak)\n", label,
+    std::printf("  %-23s peak %.1f kN at reference creep %.3f; at %.3f: %.1f kN (%+.1f %% from the peak)\n", label,
                 (*best).*member / 1e3, best->reference_creep, points.back().reference_creep, last / 1e3,
                 100.0 * (last / ((*best).*member) - 1.0));
   };

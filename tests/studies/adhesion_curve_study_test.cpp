@@ -7,21 +7,48 @@
 #include <string>
 
 #include "powertrain/dc_series_motor.h"
+#include "io/scenario_loader.h"
 #include "studies/adhesion_curve_study.h"
+#include "support/scenario_runs.h"
 
 namespace locosim {
 namespace {
 
 const std::string kStudy = std::string(LOCOSIM_SOURCE_DIR) + "/configs/fig64_adhesion_curves.yaml";
 
+/// The study's points, computed once for all tests (≈ 1.6 s).
+const std::vector<AdhesionCurvePoint>& studyPoints() {
+  static const std::vector<AdhesionCurvePoint> points = runAdhesionCurveStudy(loadAdhesionCurveStudy(kStudy));
+  return points;
+}
+
 double axleForce(const AdhesionCurveStudy& st, double load, double creep) {
   return 2.0 * polachCreepForce(0.5 * load, creep, creep * st.speed_m_s, st.patch, st.friction);
+}
+
+// The study's bogie is the front bogie of the full model under full effort at 20 km/h on dry
+// rail: its axle loads must be the model's own steady state (case1_locomotive, 4–6 s).
+TEST(AdhesionCurveStudy, AxleLoadsAreTheFullModelsSteadyState) {
+  const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
+  Scenario sc = loadScenario(test::kConfigs + "case1_locomotive.yaml");
+  sc.simulation.duration_s = 6.0;
+  const MemoryResults r = test::runInMemory(sc);
+  const auto t = r.series("/time");
+  for (int a = 0; a < 3; ++a) {
+    const auto load = r.series("/axles/normal_load", a);
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= 4.0 - 1e-9) { sum += load[i]; ++n; }
+    std::printf("[fig 6.4 loads] axle %d: model %.1f kN, study %.1f kN\n", a + 1, sum / n / 1e3, st.axle_loads_N[a] / 1e3);
+    EXPECT_NEAR(st.axle_loads_N[a], sum / n, 500.0) << "axle " << a + 1;
+  }
 }
 
 TEST(AdhesionCurveStudy, DcOperatingPointsBalanceMotorAndAdhesionTorque) {
   const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
   const DcSeriesMotor motor(st.motor);
-  const auto points = runAdhesionCurveStudy(st);
+  const auto& points = studyPoints();
   for (std::size_t k = 10; k < points.size(); k += 25) {
     const auto& p = points[k];
     for (int a = 0; a < 3; ++a) {
@@ -38,7 +65,7 @@ TEST(AdhesionCurveStudy, DcOperatingPointsBalanceMotorAndAdhesionTorque) {
 
 TEST(AdhesionCurveStudy, CurvesHaveTheShapesOfFig64) {
   const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
-  const auto points = runAdhesionCurveStudy(st);
+  const auto& points = studyPoints();
   auto peakOf = [&](double AdhesionCurvePoint::*m) {
     return std::max_element(points.begin(), points.end(), [&](const auto& a, const auto& b) { return a.*m < b.*m; });
   };
@@ -67,7 +94,7 @@ TEST(AdhesionCurveStudy, CurvesHaveTheShapesOfFig64) {
 
 TEST(AdhesionCurveStudy, InductionOperatingPointsBalanceMotorAndAdhesionTorque) {
   const AdhesionCurveStudy st = loadAdhesionCurveStudy(kStudy);
-  const auto points = runAdhesionCurveStudy(st);
+  const auto& points = studyPoints();
   int checked = 0;
   for (std::size_t k = 5; k < points.size(); k += 20) {
     const auto& p = points[k];
