@@ -46,14 +46,17 @@ int studyCommand(const StudyOptions& options) {
            "dc_creep_axle1,dc_creep_axle2,dc_creep_axle3,dc_voltage_V,"
            "induction_creep_axle1,induction_creep_axle2,induction_creep_axle3,"
            "induction_torque_kNm_axle1,induction_torque_kNm_axle2,induction_torque_kNm_axle3,induction_frequency_Hz\n";
+    // Round-off below the printed precision is written as 0, not as -0.
+    auto clean = [](double x) { return std::fabs(x) < 5e-9 ? 0.0 : x; };
     for (const AdhesionCurvePoint& p : points) {
       char line[512];
       std::snprintf(line, sizeof line,
                     "%.5f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.2f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.4f\n",
-                    p.reference_creep, p.dc_locomotive_N / 1e3, p.ac_bogie_induction_N / 1e3,
+                    p.reference_creep, p.dc_locomotive_N / 1e3, clean(p.ac_bogie_induction_N / 1e3),
                     p.ac_bogie_torque_source_N / 1e3, p.ac_individual_N / 1e3, p.dc_creep[0], p.dc_creep[1],
-                    p.dc_creep[2], p.dc_voltage_V, p.induction_creep[0], p.induction_creep[1], p.induction_creep[2],
-                    p.induction_torque_Nm[0] / 1e3, p.induction_torque_Nm[1] / 1e3, p.induction_torque_Nm[2] / 1e3,
+                    p.dc_creep[2], p.dc_voltage_V, clean(p.induction_creep[0]), clean(p.induction_creep[1]),
+                    clean(p.induction_creep[2]), clean(p.induction_torque_Nm[0] / 1e3),
+                    clean(p.induction_torque_Nm[1] / 1e3), clean(p.induction_torque_Nm[2] / 1e3),
                     p.induction_frequency_Hz);
       out << line;
     }

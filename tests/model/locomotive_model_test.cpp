@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -232,7 +233,8 @@ MemoryResults comparisonVariant(const std::string& configuration, const std::str
 
 TEST(LocomotiveModel, ControlConfigurationsInTheDryPartOfTheAccelerationComparison) {
   struct Variant { const char* configuration; const char* drive; } variants[] = {
-      {"locomotive", "dc_series_parallel"}, {"bogie", "ac_torque_source"}, {"axle", "ac_torque_source"}};
+      {"locomotive", "dc_series_parallel"}, {"bogie", "ac_torque_source"}, {"axle", "ac_torque_source"},
+      {"bogie", "ac_induction"}};
   std::vector<double> mean_effort;
   for (const Variant& v : variants) {
     const MemoryResults r = comparisonVariant(v.configuration, v.drive);
@@ -265,6 +267,24 @@ TEST(LocomotiveModel, ControlConfigurationsInTheDryPartOfTheAccelerationComparis
       }
     }
     std::printf("\n");
+    if (std::string(v.drive) == "ac_induction") {
+      // One inverter per bogie: the heavier (slower) axles of a bogie take more torque by
+      // themselves (axle 1 < 2 < 3 and 4 < 5 < 6 after the notch-up).
+      std::array<double, 6> torque{};
+      for (int a = 0; a < 6; ++a) {
+        const auto T = r.series("/axles/torque", a);
+        int m = 0;
+        for (std::size_t i = 0; i < t.size(); ++i) if (t[i] >= 10.0) { torque[a] += T[i]; ++m; }
+        torque[a] /= m;
+      }
+      std::printf("[comparison, dry 10–30 s] bogie:ac_induction mean axle torques [kN*m]: %.1f %.1f %.1f | %.1f %.1f %.1f\n",
+                  torque[0] / 1e3, torque[1] / 1e3, torque[2] / 1e3, torque[3] / 1e3, torque[4] / 1e3, torque[5] / 1e3);
+      for (int b = 0; b < 2; ++b) {
+        EXPECT_LT(torque[3 * b], torque[3 * b + 1]);
+        EXPECT_LT(torque[3 * b + 1], torque[3 * b + 2]);
+      }
+      EXPECT_EQ(r.layout().channels()[r.layout().find("/drive/stator_frequency")].columns, 2) << "one inverter per bogie";
+    }
     if (std::string(v.configuration) != "axle") {
       // The reference axle is the lightest of the group (axle 1; axle 4 in the rear bogie).
       const auto reference = r.series("/control/reference_axle", 0);
@@ -274,9 +294,11 @@ TEST(LocomotiveModel, ControlConfigurationsInTheDryPartOfTheAccelerationComparis
       }
     }
   }
-  // Individual-axle control gives the most effort.
+  // Individual-axle control gives the most effort; the induction bogie inverter, which shares
+  // torque by slip frequency, more than the equal-torque idealisation of the same bogie.
   EXPECT_GT(mean_effort[2], mean_effort[0]);
   EXPECT_GT(mean_effort[2], mean_effort[1]);
+  EXPECT_GT(mean_effort[3], mean_effort[1]);
 }
 
 }  // namespace

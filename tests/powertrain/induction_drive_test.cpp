@@ -89,6 +89,10 @@ TEST(InductionDrive, ASlippingAxleLosesTorqueByItselfWithTheMeanReference) {
     EXPECT_NEAR(before.slipping, 43e3, 1e-6 * 43e3) << "equal speeds: every motor gets the command";
     if (reference == FrequencyReference::Mean) {
       EXPECT_LT(after.slipping, 0.5 * before.slipping) << "loses at least half its torque before its creep doubles";
+      double creep = 0.07;
+      while (slipping(reference, creep).slipping > 0.5 * before.slipping) creep += 1e-4;
+      std::printf("[slipping axle, mean reference] half of its torque is gone at creep %.4f\n", creep);
+      EXPECT_LT(creep, 0.14);
       EXPECT_GT(after.others, before.others) << "the slower axles take more";
     }
     if (reference == FrequencyReference::Fastest) {
