@@ -166,5 +166,82 @@ TEST(ScenarioLoader, DurationMustBeWholeSteps) {
             std::string::npos) << message;
 }
 
+// The drive sections: the induction data from the drive file the config names, the DC
+// connection and its pairs, and the errors for each.
+const std::string kComparison = std::string(LOCOSIM_SOURCE_DIR) + "/configs/acceleration_comparison.yaml";
+
+std::string comparisonErrorOf(const std::string& text) {
+  try {
+    loadScenarioText(text, kComparison);  // relative model and drive files resolve as for the file
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, DriveSectionsOfTheAccelerationComparison) {
+  const Scenario sc = loadScenario(kComparison);
+  EXPECT_EQ(sc.drive.name, "ac_induction");
+  const InductionDriveParameters& in = sc.drive.induction;
+  EXPECT_EQ(in.motor.pole_pairs, 2);
+  EXPECT_DOUBLE_EQ(in.motor.rotor_resistance_ohm, 0.094);
+  EXPECT_DOUBLE_EQ(in.max_phase_voltage_V, 1310.0);
+  EXPECT_DOUBLE_EQ(in.gear_ratio, 85.0 / 16.0);
+  EXPECT_EQ(in.frequency_reference, FrequencyReference::Mean);
+  EXPECT_NE(in.data_file_text.find("max_current_A: 450"), std::string::npos) << "the drive file's text is kept";
+  EXPECT_EQ(sc.drive.dc.connection, DcConnection::Parallel);
+  EXPECT_DOUBLE_EQ(sc.drive.motor_torque_limit_Nm, 53350.0);
+
+  const std::string text = readFile(kComparison);
+  const Scenario pairs = loadScenarioText(
+      replaced(replaced(text, "    excitation_lag_s: 0.3 ", "    excitation_lag_s: 0.3\n    connection: series_pairs\n"
+                                                            "    pairs: [[1, 4], [2, 5], [3, 6]]\n    max_motor_current_A: 1200\n   "),
+               "  configuration: axle ", "  configuration: locomotive "),
+      kComparison);
+  EXPECT_EQ(pairs.drive.dc.connection, DcConnection::SeriesPairs);
+  ASSERT_EQ(pairs.drive.dc.pairs.size(), 3u);
+  EXPECT_EQ(pairs.drive.dc.pairs[0][0], 0);
+  EXPECT_EQ(pairs.drive.dc.pairs[0][1], 3);
+  EXPECT_EQ(pairs.drive.dc.pairs[2][1], 5);
+  EXPECT_DOUBLE_EQ(pairs.drive.dc.max_motor_current_A, 1200.0);
+  const Scenario fastest =
+      loadScenarioText(replaced(text, "frequency_reference: mean ", "frequency_reference: fastest "), kComparison);
+  EXPECT_EQ(fastest.drive.induction.frequency_reference, FrequencyReference::Fastest);
+}
+
+TEST(ScenarioLoader, DriveErrorsNameTheKey) {
+  const std::string text = readFile(kComparison);
+  std::string message = comparisonErrorOf(replaced(text, "  drive: ac_induction ", "  drive: ac_inverter "));
+  EXPECT_NE(message.find("power_plant.drive = 'ac_inverter': was renamed: the equal-torque idealisation is "
+                         "ac_torque_source"), std::string::npos) << message;
+  message = comparisonErrorOf(replaced(text, "  drive: ac_induction ", "  drive: induction "));
+  EXPECT_NE(message.find("is not one of the valid choices: ac_torque_source, ac_induction, dc_series_parallel"), std::string::npos)
+      << message;
+  message = comparisonErrorOf(replaced(text, "frequency_reference: mean ", "frequency_reference: median "));
+  EXPECT_NE(message.find("power_plant.induction_drive.frequency_reference = 'median'"), std::string::npos) << message;
+  message = comparisonErrorOf(replaced(text, "file: ../models/ac_induction_drive.yaml", "file: ../models/none.yaml"));
+  EXPECT_NE(message.find("power_plant.induction_drive.file = '../models/none.yaml': names no file"), std::string::npos)
+      << message;
+  message = comparisonErrorOf(replaced(text, "    excitation_lag_s: 0.3 ",
+                                       "    excitation_lag_s: 0.3\n    pairs: [[1, 2], [1, 3], [5, 6]]\n   "));
+  EXPECT_NE(message.find("power_plant.dc_drive.pairs"), std::string::npos) << message;
+  EXPECT_NE(message.find("must be three pairs that name each axle 1…6 once"), std::string::npos) << message;
+  message = comparisonErrorOf(replaced(text, "    excitation_lag_s: 0.3 ",
+                                       "    excitation_lag_s: 0.3\n    pairs: [[1, 2, 3], [4, 5, 6]]\n   "));
+  EXPECT_NE(message.find("power_plant.dc_drive.pairs[0] = [1, 2, 3]: expected a list of lists of 2 numbers"),
+            std::string::npos) << message;
+  message = comparisonErrorOf(replaced(text, "  configuration: axle ", "  configuration: bogie ").replace(
+      text.find("  drive: ac_induction "), std::string("  drive: ac_induction ").size(), "  drive: dc_series_parallel "));
+  EXPECT_NE(message.find("control.configuration = 'bogie': cannot be driven by power_plant.drive = dc_series_parallel"),
+            std::string::npos) << message;
+}
+
+TEST(ScenarioLoader, ResolvedConfigWithDrivesReloadsToItself) {
+  const Scenario first = loadScenario(kComparison);
+  const Scenario again = loadScenarioText(first.resolved_config, kComparison);
+  EXPECT_EQ(again.resolved_config, first.resolved_config);
+  EXPECT_NE(first.resolved_config.find("frequency_reference: mean"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace locosim
