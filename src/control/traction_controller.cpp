@@ -90,14 +90,18 @@ const std::map<std::string, Factory>& factories() {
 
 std::string tractionControlNames() { return "locomotive, bogie, axle"; }
 
-std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,
-                                                           double sample_period_s, const ReferenceAxleDetector& detector,
-                                                           bool redistribute) {
+std::vector<std::vector<int>> tractionControlGroups(const std::string& name) {
   const auto found = factories().find(name);
   if (found == factories().end())
     throw std::invalid_argument("unknown traction control configuration '" + name + "'; valid are: " +
                                 tractionControlNames());
-  return std::make_unique<GroupSlipControl>(found->second(), gains, sample_period_s, detector, redistribute);
+  return found->second();
+}
+
+std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,
+                                                           double sample_period_s, const ReferenceAxleDetector& detector,
+                                                           bool redistribute) {
+  return std::make_unique<GroupSlipControl>(tractionControlGroups(name), gains, sample_period_s, detector, redistribute);
 }
 
 }  // namespace locosim

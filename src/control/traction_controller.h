@@ -77,6 +77,9 @@ class GroupSlipControl : public TractionController {
 
 /// The valid configuration names, "locomotive, bogie, axle".
 std::string tractionControlNames();
+/// The axles (0-based) each controller of configuration `name` commands; std::invalid_argument
+/// (listing the valid names) for an unknown one.
+std::vector<std::vector<int>> tractionControlGroups(const std::string& name);
 /// Builds the configuration `name`; std::invalid_argument (listing the valid names) for an
 /// unknown one. `detector` is ignored by `axle`.
 std::unique_ptr<TractionController> makeTractionController(const std::string& name, const PiGains& gains,

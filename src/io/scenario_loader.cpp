@@ -95,9 +95,10 @@ void readDrive(const ConfigNode& node, Scenario& sc) {
   if (drive.name == "dc_series_parallel" || node.has("dc_drive")) readDcDrive(node.child("dc_drive"), drive.dc);
   if (drive.name == "ac_induction" || node.has("induction_drive"))
     readInductionDrive(node.child("induction_drive"), drive.induction);
-  const int axles = sc.locomotive ? LocomotiveDescription::kAxles : 1;
-  const std::string refusal = tractionDriveRefusal(drive.name, {{0}}, axles);
-  if (!sc.locomotive && !refusal.empty()) node.fail("drive", refusal);
+  if (!sc.locomotive) {  // one axle; the locomotive's groups are checked with the control section
+    const std::string refusal = tractionDriveRefusal(drive.name, {{0}}, 1);
+    if (!refusal.empty()) node.fail("drive", refusal);
+  }
 }
 
 void readPowerPlant(const ConfigNode& node, Scenario& sc) {
@@ -274,9 +275,9 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);
   readControl(root.child("control"), sc);
-  {  // the drive's inverters or generator follow the control configuration's groups
-    const auto controller = makeTractionController(sc.control.configuration, sc.control.gains, 1e-3, sc.control.reference_axle);
-    const std::string refusal = tractionDriveRefusal(sc.drive.name, controller->groups(), sc.locomotive ? LocomotiveDescription::kAxles : 1);
+  if (sc.locomotive) {  // the drive's inverters or generator follow the control configuration's groups
+    const std::string refusal = tractionDriveRefusal(sc.drive.name, tractionControlGroups(sc.control.configuration),
+                                                     LocomotiveDescription::kAxles);
     if (!refusal.empty())
       root.child("control").fail("configuration", "cannot be driven by power_plant.drive = " + sc.drive.name + ": " + refusal);
   }

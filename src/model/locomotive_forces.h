@@ -53,7 +53,7 @@ class LocomotiveForces : public SimTK::Force::Custom::Implementation {
   /// The drive state lives in the State (a discrete variable allocated in realizeTopology),
   /// so a saved State reproduces the forces and the controllers: the motor torques applied at
   /// the axles [N·m] (entries 0…5, which calcForce uses), then the sampled controller and
-  /// power-plant state `controller_state` (alternator output, motor lag outputs, PI integrals).
+  /// power-plant state `controller_state` (alternator output, the drive's axle torques, PI integrals).
   static constexpr int kControllerStateSize = 1 + 2 * LocomotiveDescription::kAxles;
   void storeDriveState(SimTK::State& state, const std::array<double, LocomotiveDescription::kAxles>& torque,
                        const std::array<double, kControllerStateSize>& controller_state) const;

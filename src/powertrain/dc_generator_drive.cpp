@@ -139,12 +139,7 @@ void DcGeneratorDrive::writeChannels(double* row) const {
 void DcGeneratorDrive::writeAttributes(ResultSink& sink) const {
   sink.setAttribute("/drive", "name", "dc_series_parallel");
   sink.setAttribute("/drive", "connection", dcConnectionName(p_.connection));
-  std::string paths;
-  for (const auto& path : paths_) {
-    paths += paths.empty() ? "" : "; ";
-    for (std::size_t i = 0; i < path.size(); ++i) paths += (i ? "+" : "") + std::to_string(path[i] + 1);
-  }
-  sink.setAttribute("/drive", "paths", paths);
+  sink.setAttribute("/drive", "paths", axleGroupsText(paths_, "+"));
 }
 
 }  // namespace locosim

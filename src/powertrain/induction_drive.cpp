@@ -65,12 +65,7 @@ void InductionDrive::writeChannels(double* row) const {
 void InductionDrive::writeAttributes(ResultSink& sink) const {
   sink.setAttribute("/drive", "name", "ac_induction");
   sink.setAttribute("/drive", "frequency_reference", frequencyReferenceName(p_.frequency_reference));
-  std::string groups;
-  for (const auto& group : groups_) {
-    groups += groups.empty() ? "" : "; ";
-    for (std::size_t i = 0; i < group.size(); ++i) groups += (i ? "," : "") + std::to_string(group[i] + 1);
-  }
-  sink.setAttribute("/drive", "inverter_axles", groups);
+  sink.setAttribute("/drive", "inverter_axles", axleGroupsText(groups_, ","));
   if (!p_.data_file_text.empty()) sink.setAttribute("/drive", "data_file_text", p_.data_file_text);
 }
 

@@ -9,6 +9,7 @@
 // one entry in that table.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "io/channel_layout.h"
@@ -19,6 +20,16 @@ namespace locosim {
 /// Which axles each controlled group commands (groups[c] = 0-based axle indices); the drive's
 /// inverters or generator follow this topology.
 using AxleGroups = std::vector<std::vector<int>>;
+
+/// Groups as text with 1-based axle numbers, for attributes: "1,2,3; 4,5,6" (`join` ",").
+inline std::string axleGroupsText(const AxleGroups& groups, const char* join) {
+  std::string text;
+  for (const auto& group : groups) {
+    text += text.empty() ? "" : "; ";
+    for (std::size_t i = 0; i < group.size(); ++i) text += (i ? join : "") + std::to_string(group[i] + 1);
+  }
+  return text;
+}
 
 class TractionDrive {
  public:
