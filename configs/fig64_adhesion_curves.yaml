@@ -7,7 +7,7 @@ description: "Fig 6.4: one bogie's tractive effort vs creep, dry, 20 km/h, axle 
 study: adhesion_curves
 speed_kmh: 20.0                     # [km/h]
 wheel_radius_m: 0.5335              # [m]
-axle_loads_N: [188200, 213400, 240100]   # axles 1, 2, 3 [N]: case1_locomotive, dry, mean over 4–6 s (a test checks them)
+axle_loads_N: [187900, 213300, 240100]   # axles 1, 2, 3 [N]: case1_locomotive, dry, mean over 4–6 s (a test checks them)
 condition: dry                      # built-in friction condition (SPEC Table 6.2)
 contact:                            # SPEC §6
   semi_axis_a_m: 0.0052

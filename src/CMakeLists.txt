@@ -17,6 +17,7 @@ add_library(locosim_lib STATIC
   model/locomotive_description.cpp
   model/single_wheelset_model.cpp
   model/traction_channels.cpp
+  model/axial_spring_damper.cpp
   model/locomotive_forces.cpp
   model/locomotive_model.cpp
   powertrain/dc_generator_drive.cpp

@@ -18,6 +18,7 @@ add_executable(locosim_tests
   model/reference_studies_test.cpp
   model/locomotive_model_test.cpp
   model/locomotive_description_test.cpp
+  model/axial_spring_damper_test.cpp
   powertrain/power_plant_test.cpp
   powertrain/dc_drive_test.cpp
   powertrain/induction_motor_test.cpp

@@ -32,17 +32,9 @@ LocomotiveForces::LocomotiveForces(const LocomotiveDescription& description, con
       radius_(description.wheelRadius_m()),
       contact_y_(description.wheelContactY_m()) {
   const auto& data = description.bodies();
-  auto station = [&](int body, const Point3& p) {
-    const Point3& o = data[body].origin;
-    return Vec3(p.x - o.x, p.y - o.y, p.z - o.z);  // body axes are parallel to the locomotive's at rest
-  };
-  for (const AxialSpringDamper& s : description.springs()) {
-    const int axis = s.axis == AxialSpringDamper::Axis::X ? 0 : 2;
-    const double rest = axis == 0 ? s.point_b.x - s.point_a.x : s.point_b.z - s.point_a.z;
-    springs_.push_back({s.body_a, s.body_b, station(s.body_a, s.point_a), station(s.body_b, s.point_b), axis, rest,
-                        s.stiffness_N_per_m, s.damping_Ns_per_m, s.preload_N});
-  }
-  coupler_station_ = station(LocomotiveDescription::kCarbody, description.coupler().point);
+  springs_ = axialSpringDamperElements(description);
+  const Point3& coupler = description.coupler().point, &carbody = data[LocomotiveDescription::kCarbody].origin;
+  coupler_station_ = Vec3(coupler.x - carbody.x, coupler.y - carbody.y, coupler.z - carbody.z);  // body axes ∥ at rest
   // Static wheel loads: the primary preloads plus the wheelset's own weight, split per wheel.
   for (int i = 0; i < LocomotiveDescription::kAxles; ++i) {
     double axle = data[LocomotiveDescription::wheelsetBody(i)].mass_kg * kGravity;
@@ -76,17 +68,12 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
     w[i] = bodies_[i].getBodyAngularVelocity(state);
     v[i] = bodies_[i].getBodyOriginVelocity(state);
   }
-  // Axial spring–dampers.
-  for (const Spring& s : springs_) {
-    const Vec3 ra = X[s.a].R() * s.station_a, rb = X[s.b].R() * s.station_b;
-    const Vec3 pa = X[s.a].p() + ra, pb = X[s.b].p() + rb;
-    const Vec3 va = v[s.a] + w[s.a] % ra, vb = v[s.b] + w[s.b] % rb;
-    const double stretch = (pb[s.axis] - pa[s.axis]) - s.rest;
-    const double f = s.preload - s.k * stretch - s.c * (vb[s.axis] - va[s.axis]);
-    Vec3 F(0);
-    F[s.axis] = f;
-    addForce(forces, bodies_[s.b].getMobilizedBodyIndex(), rb, F);
-    addForce(forces, bodies_[s.a].getMobilizedBodyIndex(), ra, -F);
+  // Suspension and traction-rod elements, each in equilibrium by itself (axial_spring_damper.h).
+  for (const AxialSpringDamperElement& s : springs_) {
+    const ElementWrenches e = axialSpringDamperWrenches(s, {X[s.body_a], w[s.body_a], v[s.body_a]},
+                                                        {X[s.body_b], w[s.body_b], v[s.body_b]});
+    forces[bodies_[s.body_a].getMobilizedBodyIndex()] += e.on_a;
+    forces[bodies_[s.body_b].getMobilizedBodyIndex()] += e.on_b;
   }
   // Wheel–rail contact and creep forces, motors.
   const double t = state.getTime();

@@ -15,6 +15,7 @@
 
 #include "contact/friction_schedule.h"
 #include "contact/polach.h"
+#include "model/axial_spring_damper.h"
 #include "model/locomotive_description.h"
 #include "vehicle/train_resistance.h"
 
@@ -71,18 +72,13 @@ class LocomotiveForces : public SimTK::Force::Custom::Implementation {
   /// Static normal load of each wheel at the equilibrium geometry [N].
   const std::array<double, kWheels>& staticWheelLoads() const { return static_load_; }
 
+
  private:
-  struct Spring {
-    int a, b;                 // body indices
-    SimTK::Vec3 station_a, station_b;
-    int axis;                 // 0 = x, 2 = z
-    double rest, k, c, preload;
-  };
   const LocomotiveDescription& description_;
   LocomotiveForceSettings settings_;
   std::vector<SimTK::MobilizedBody> bodies_;
   SimTK::MobilizedBody train_;
-  std::vector<Spring> springs_;
+  std::vector<AxialSpringDamperElement> springs_;
   SimTK::Vec3 coupler_station_;
   SimTK::GeneralForceSubsystem& subsystem_;
   mutable SimTK::DiscreteVariableIndex drive_state_;

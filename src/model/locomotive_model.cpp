@@ -29,7 +29,8 @@ constexpr int kWheels = LocomotiveForces::kWheels;
 /// The channels only the full model has.
 struct LocomotiveChannels {
   int wheel_load, wheel_force, coupler, substeps, reference_axle, redistribution;
-  std::array<int, 3> body_x{}, body_z{}, body_pitch{};
+  std::array<int, 9> body_x{}, body_z{};
+  std::array<int, 3> body_pitch{};  // carbody and bogies (a wheelset's pitch is its spin angle)
 
   LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, int controllers) {
     redistribution = l.add({"/control/torque_redistribution", kAxles, "N*m",
@@ -43,11 +44,11 @@ struct LocomotiveChannels {
     coupler = l.add({"/coupler/force", 1, "N", "coupler force to the trailing train, tension positive"});
     substeps = l.add({"/numerics/substeps", 1, "1", "integration sub-steps of the step starting at this row (low-speed guard)",
                       ChannelType::Int32});
-    for (int b = 0; b < 3; ++b) {
+    for (int b = 0; b < 9; ++b) {
       const std::string base = "/bodies/" + d.bodies()[b].link;
       body_x[b] = l.add({base + "/x", 1, "m", "body frame origin, longitudinal position"});
       body_z[b] = l.add({base + "/z", 1, "m", "body frame origin, height above rail"});
-      body_pitch[b] = l.add({base + "/pitch", 1, "rad", "rotation about +y (nose down positive)"});
+      if (b < 3) body_pitch[b] = l.add({base + "/pitch", 1, "rad", "rotation about +y (nose down positive)"});
     }
   }
 };
@@ -260,11 +261,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     for (int a = 0; a < kAxles; ++a) row[lc.redistribution + a] = redistribution[a];
     drive->writeChannels(row.data());
     row[lc.substeps] = substeps;
-    for (int b = 0; b < 3; ++b) {
+    for (int b = 0; b < 9; ++b) {
       const Vec3& p = bodies[b].getBodyOriginLocation(state);
       row[lc.body_x[b]] = p[0];
       row[lc.body_z[b]] = p[2];
-      row[lc.body_pitch[b]] = -bodies[b].getOneQ(state, 0);
+      if (b < 3) row[lc.body_pitch[b]] = -bodies[b].getOneQ(state, 0);
     }
     sink.appendRow(row.data());
   };

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -50,7 +51,31 @@ struct SteadyLoads {
   double coupler = 0.0;
   std::vector<double> x;
   double height = 0.0;
+  // The whole vehicle's moment balance about the carbody origin at rail level with the actual
+  // (deformed) positions of the last row against the first: Σ x̃·ΔN on the left, the change of
+  // the weights' moment minus the coupler force times its actual height on the right [N·m].
+  double exact_loads = 0.0, exact_weights = 0.0, exact_coupler = 0.0, coupler_height = 0.0;
 };
+
+/// Σ over the wheels of (x_wheel − x_carbody)·N and Σ over the bodies of (x_cg − x_carbody)·m·g
+/// at `row`, from the recorded body positions and the model's masses and centres of mass.
+std::pair<double, double> momentsAboutTheCarbody(const MemoryResults& r, const LocomotiveDescription& d, std::size_t row) {
+  const double xc = r.series("/bodies/carbody/x")[row];
+  double loads = 0.0, weights = 0.0;
+  for (std::size_t b = 0; b < d.bodies().size(); ++b) {
+    const RigidBodyData& body = d.bodies()[b];
+    const std::string base = "/bodies/" + body.link;
+    const double pitch = b < 3 ? r.series(base + "/pitch")[row] : 0.0;  // wheelsets: centre of mass on the axle
+    const double x_cg = r.series(base + "/x")[row] + body.centre_of_mass.x * std::cos(pitch) +
+                        body.centre_of_mass.z * std::sin(pitch);
+    weights += (x_cg - xc) * body.mass_kg * 9.81;
+  }
+  for (int a = 0; a < 6; ++a) {
+    const double x = r.series("/bodies/" + d.bodies()[LocomotiveDescription::wheelsetBody(a)].link + "/x")[row];
+    loads += (x - xc) * r.series("/axles/normal_load", a)[row];
+  }
+  return {loads, weights};
+}
 
 SteadyLoads steadyWeightTransfer(double step_s, double duration_s) {
   Scenario sc = loadScenario(kConfigs + "weight_transfer.yaml");
@@ -65,6 +90,16 @@ SteadyLoads steadyWeightTransfer(double step_s, double duration_s) {
   s.coupler = r.series("/coupler/force").back();
   s.x = r.numericAttribute("/model", "axle_x");
   s.height = r.numericAttribute("/model", "coupler_height")[0];
+  const LocomotiveDescription& d = *sc.locomotive;
+  const auto [loads0, weights0] = momentsAboutTheCarbody(r, d, 0);
+  const auto [loads1, weights1] = momentsAboutTheCarbody(r, d, r.rows() - 1);
+  // The coupler's actual height: its station on the carbody, turned by the carbody's pitch.
+  const Point3& c = d.coupler().point;
+  const double pitch = r.series("/bodies/carbody/pitch").back();
+  s.coupler_height = r.series("/bodies/carbody/z").back() - c.x * std::sin(pitch) + c.z * std::cos(pitch);
+  s.exact_loads = loads1 - loads0;
+  s.exact_weights = weights1 - weights0;
+  s.exact_coupler = -s.coupler * s.coupler_height;
   return s;
 }
 
@@ -79,6 +114,14 @@ TEST(LocomotiveModel, WeightTransferSatisfiesTheMomentBalanceAboutRailLevel) {
               100.0 * (moment / expected - 1.0));
   EXPECT_NEAR(s.coupler, 2.9e6 / (40.0 / 3.6), 0.01 * s.coupler) << "power-limited effort through the coupler";
   EXPECT_NEAR(moment, expected, 0.02 * std::fabs(expected));
+  // With the deformed geometry the balance is exact: every internal element is in equilibrium
+  // by itself, so only the wheel loads, the weights and the coupler remain (creep forces act at
+  // rail level, the locomotive's resistance is off in this scenario).
+  const double exact = s.exact_weights + s.exact_coupler;
+  std::printf("[weight transfer] with the deformed geometry: Σx̃·ΔN = %.3f kN·m vs weights %.3f kN·m − F·h_actual "
+              "(h = %.4f m) %.3f kN·m = %.3f kN·m (%.4f %%)\n", s.exact_loads / 1e3, s.exact_weights / 1e3,
+              s.coupler_height, s.exact_coupler / 1e3, exact / 1e3, 100.0 * (s.exact_loads / exact - 1.0));
+  EXPECT_NEAR(s.exact_loads, exact, 1e-3 * std::fabs(exact));
   const auto lightest = std::min_element(s.delta.begin(), s.delta.end()) - s.delta.begin();
   EXPECT_EQ(lightest, 0) << "axle 1 must be the lightest";
   // Within each bogie the leading axle unloads and the trailing one loads (bogie pitch from

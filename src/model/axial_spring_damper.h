@@ -1,0 +1,52 @@
+// locosim — the internal force elements of the locomotive: a spring–damper acting along one
+// axis of the locomotive frame between a station on body A and a station on body B.
+// Owns: the element's force law and the wrench it puts on each of its two bodies, such that
+// the element is in equilibrium by itself: equal and opposite forces, and — where the two
+// stations are not on one line along the axis (a flexicoil shear spring acting at the carbody
+// seat 1.2 m and the bogie seat 0.9 m above rail; any element once its bodies are displaced) —
+// the couple (p_b − p_a) × F that a real, massless element carries through its end fixings,
+// put back into the bodies it joins instead of leaving the system. The couple is shared half
+// and half by the two bodies, or carried wholly by the other body where one of them spins (a
+// wheelset: its bearings pass no moment about the axle; the axlebox and its guidance, i.e.
+// the bogie frame, carry it).
+// Frame: Simbody Ground = locomotive frame, x forward, y left, z up. Wrenches are about each
+// body's origin, in the ground frame: SpatialVec(moment [N·m], force [N]).
+#pragma once
+
+#include <Simbody.h>
+
+#include <vector>
+
+#include "model/locomotive_description.h"
+
+namespace locosim {
+
+struct AxialSpringDamperElement {
+  int body_a = 0, body_b = 0;              ///< body indices (LocomotiveDescription order)
+  SimTK::Vec3 station_a{0}, station_b{0};  ///< in each body's frame [m]
+  int axis = 2;                            ///< 0 = x, 2 = z of the ground frame
+  double rest = 0.0;                       ///< separation along the axis at which the force is the preload [m]
+  double stiffness = 0.0, damping = 0.0;   ///< [N/m], [N·s/m]
+  double preload = 0.0;                    ///< force on B along +axis at rest [N]
+  bool a_spins = false, b_spins = false;   ///< a wheelset: carries no share of the couple
+};
+
+/// Pose and velocity of one body in the ground frame.
+struct BodyMotion {
+  SimTK::Transform X;
+  SimTK::Vec3 angular_velocity{0}, origin_velocity{0};
+};
+
+struct ElementWrenches {
+  SimTK::SpatialVec on_a, on_b;  ///< about each body's origin, ground frame
+  double force = 0.0;            ///< the element's axial force on B along +axis [N]
+};
+
+/// The elements of a locomotive description (primary and secondary suspension, traction rods),
+/// with their stations in the body frames (body axes are parallel to the locomotive's at rest).
+std::vector<AxialSpringDamperElement> axialSpringDamperElements(const LocomotiveDescription& description);
+
+ElementWrenches axialSpringDamperWrenches(const AxialSpringDamperElement& element, const BodyMotion& a,
+                                          const BodyMotion& b);
+
+}  // namespace locosim
