@@ -5,27 +5,38 @@
 
 #include "contact/friction_library.h"
 #include "contact/friction_schedule.h"
+#include "contact/polach.h"
 
 namespace locosim {
 namespace {
 
-TEST(FrictionLibrary, ReferenceConditionsMatchSpecTable) {
+TEST(FrictionLibrary, ReferenceConditionsBehaveAsDryAndWetRail) {
+  // What the two built-in conditions must mean, whatever their numbers: named dry and wet;
+  // the friction law (6.14) starts at μ_s at zero slip velocity and falls monotonically
+  // towards A·μ_s; wet rail gives less friction than dry over the slip velocities of creep
+  // control (up to 2 m/s: creep 0.35 at 20 km/h, 0.09 at 80 km/h), and a lower creep-force curve
+  // at every creep up to there (20 km/h, SPEC wheel load). (The reconstructed Table 6.2 puts wet
+  // above dry between 2.2 and 6.7 m/s of slip velocity, in heavy wheelspin: docs/config.md.)
   const FrictionLibrary library = FrictionLibrary::withReferenceConditions();
   ASSERT_EQ(library.size(), 2);
+  EXPECT_EQ(library.namesList(), "dry, wet");
+  EXPECT_EQ(library.find("icy"), -1);
   const PolachFriction& dry = library.get(library.find("dry")).parameters;
   const PolachFriction& wet = library.get(library.find("wet")).parameters;
-  EXPECT_DOUBLE_EQ(dry.mu_static, 0.47);
-  EXPECT_DOUBLE_EQ(dry.ratio_A, 0.44);
-  EXPECT_DOUBLE_EQ(dry.decay_B_s_per_m, 0.7);
-  EXPECT_DOUBLE_EQ(dry.reduction_kA, 0.6);
-  EXPECT_DOUBLE_EQ(dry.reduction_kS, 0.15);
-  EXPECT_DOUBLE_EQ(wet.mu_static, 0.30);
-  EXPECT_DOUBLE_EQ(wet.ratio_A, 0.38);
-  EXPECT_DOUBLE_EQ(wet.decay_B_s_per_m, 0.1);
-  EXPECT_DOUBLE_EQ(wet.reduction_kA, 0.29);
-  EXPECT_DOUBLE_EQ(wet.reduction_kS, 0.09);
-  EXPECT_EQ(library.find("icy"), -1);
-  EXPECT_EQ(library.namesList(), "dry, wet");
+  for (const PolachFriction* f : {&dry, &wet}) {
+    EXPECT_DOUBLE_EQ(polachFrictionCoefficient(*f, 0.0), f->mu_static);
+    EXPECT_NEAR(polachFrictionCoefficient(*f, 1e4), f->ratio_A * f->mu_static, 1e-12);
+    double previous = polachFrictionCoefficient(*f, 0.0);
+    for (double w = 0.1; w < 50.0; w += 0.1) {
+      const double mu = polachFrictionCoefficient(*f, w);
+      EXPECT_LE(mu, previous);
+      previous = mu;
+    }
+  }
+  const ContactPatch patch{0.0052, 0.0164, 8.4e10, 4.1};
+  for (double w = 0.0; w <= 2.0; w += 0.05) EXPECT_LT(polachFrictionCoefficient(wet, w), polachFrictionCoefficient(dry, w));
+  for (double s = 1e-4; s < 0.35; s *= 1.3)
+    EXPECT_LT(polachCreepForce(109545.0, s, s * 5.56, patch, wet), polachCreepForce(109545.0, s, s * 5.56, patch, dry));
 }
 
 TEST(FrictionLibrary, ConfigDefinedConditionsAddOrReplace) {

@@ -1,13 +1,17 @@
 // Tests of the Polach creep force against independent limits: Kalker's linear theory at
 // small creep, saturation at μ·Q, zero at zero creep, odd symmetry, safety at zero load
-// and speed, and the adhesion peaks SPEC §6 quotes for the reference parameters.
+// and speed; against an independent evaluation of Polach's published formula (its C-form); and
+// the adhesion optimum search against a brute-force scan of that independent evaluation.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "contact/adhesion_limit.h"
 #include "contact/friction_library.h"
 #include "contact/polach.h"
+#include "support/polach_reference.h"
 
 namespace locosim {
 namespace {
@@ -69,14 +73,37 @@ TEST(Polach, SafeAtZeroLoadZeroFrictionAndStandstill) {
   EXPECT_GT(standstill, 0.0);
 }
 
-TEST(Polach, ReferenceAdhesionPeaksAt20kmh) {
-  // SPEC §6: with these parameters the adhesion peaks sit at creep ≈ 0.06 dry, ≈ 0.15 wet.
-  const double v = 20.0 / 3.6;
-  const AdhesionOptimum d = findAdhesionOptimum(kQ, v, kPatch, dry());
-  const AdhesionOptimum w = findAdhesionOptimum(kQ, v, kPatch, wet());
-  EXPECT_NEAR(d.creep, 0.06, 0.01);
-  EXPECT_NEAR(w.creep, 0.15, 0.02);
-  EXPECT_GT(d.coefficient, w.coefficient);
+TEST(Polach, AgreesWithAnIndependentEvaluationOfThePublishedFormula) {
+  // The built-in conditions against the SPEC's values typed into the paper's form.
+  const struct { PolachFriction code; test::PolachReferenceData paper; } cases[] = {{dry(), test::specDry()},
+                                                                                    {wet(), test::specWet()}};
+  for (const auto& c : cases)
+    for (double speed : {0.5, 5.56, 19.44})
+      for (double s = 1e-5; s < 1.5; s *= 1.7) {
+        const double expected = test::polachReferenceForce(c.paper, kQ, s, s * speed);
+        EXPECT_NEAR(polachCreepForce(kQ, s, s * speed, kPatch, c.code), expected, 1e-10 * expected)
+            << "creep " << s << " at " << speed << " m/s";
+        EXPECT_NEAR(polachCreepForce(0.6 * kQ, -s, -s * speed, kPatch, c.code),
+                    test::polachReferenceForce(c.paper, 0.6 * kQ, -s, -s * speed), 1e-10 * expected);
+      }
+}
+
+TEST(Polach, AdhesionOptimumSearchFindsTheBruteForceMaximum) {
+  // A dense scan (10⁵ points to creep 1) of the independent evaluation against the search.
+  for (const auto& [code, paper] : {std::pair{dry(), test::specDry()}, std::pair{wet(), test::specWet()}})
+    for (double speed : {2.0, 20.0 / 3.6, 70.0 / 3.6}) {
+      double best_creep = 0.0, best = 0.0;
+      for (int k = 1; k <= 100000; ++k) {
+        const double s = k * 1e-5, F = test::polachReferenceForce(paper, kQ, s, s * speed);
+        if (F > best) { best = F; best_creep = s; }
+      }
+      const AdhesionOptimum found = findAdhesionOptimum(kQ, speed, kPatch, code);
+      std::printf("[optimum] mu_s %.2f at %.2f m/s: search creep %.5f, %.1f N; scan %.5f, %.1f N\n", paper.mu_s, speed,
+                  found.creep, found.force_N, best_creep, best);
+      EXPECT_NEAR(found.creep, best_creep, 2e-4 + 0.01 * best_creep);
+      EXPECT_NEAR(found.force_N, best, 1e-6 * best);
+      EXPECT_GE(found.force_N, best * (1.0 - 1e-9)) << "the search is at least as good as the scan";
+    }
 }
 
 }  // namespace

@@ -121,7 +121,7 @@ TEST(LocomotiveModel, WeightTransferSatisfiesTheMomentBalanceAboutRailLevel) {
   std::printf("[weight transfer] with the deformed geometry: Σx̃·ΔN = %.3f kN·m vs weights %.3f kN·m − F·h_actual "
               "(h = %.4f m) %.3f kN·m = %.3f kN·m (%.4f %%)\n", s.exact_loads / 1e3, s.exact_weights / 1e3,
               s.coupler_height, s.exact_coupler / 1e3, exact / 1e3, 100.0 * (s.exact_loads / exact - 1.0));
-  EXPECT_NEAR(s.exact_loads, exact, 1e-3 * std::fabs(exact));
+  EXPECT_NEAR(s.exact_loads, exact, 1e-4 * std::fabs(exact));
   const auto lightest = std::min_element(s.delta.begin(), s.delta.end()) - s.delta.begin();
   EXPECT_EQ(lightest, 0) << "axle 1 must be the lightest";
   // Within each bogie the leading axle unloads and the trailing one loads (bogie pitch from
