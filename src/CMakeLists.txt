@@ -13,6 +13,7 @@ add_library(locosim_lib STATIC
   io/config_node.cpp
   io/drive_config.cpp
   io/hdf5_result_writer.cpp
+  io/output_target.cpp
   io/scenario_loader.cpp
   model/locomotive_description.cpp
   model/single_wheelset_model.cpp

@@ -14,6 +14,7 @@ add_executable(locosim_tests
   core/simbody_ndebug_test.cpp
   io/config_loader_test.cpp
   io/hdf5_result_writer_test.cpp
+  io/output_target_test.cpp
   model/single_wheelset_test.cpp
   model/reference_studies_test.cpp
   model/locomotive_model_test.cpp
@@ -39,3 +40,5 @@ add_test(NAME scripts.plot_axle_loads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_axle_loads_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.compare
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.output_safety
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})

@@ -3,7 +3,11 @@
 // in the config text, so each variant is validated and resolved as its own config), running
 // the variants in parallel (one thread each), one HDF5 file per variant, and the summary
 // table (CSV and Markdown) of the comparison figures; then the comparison plot, if the plot
-// script is available. Exit codes: 0 done, 1 a run stopped, 2 bad input.
+// script is available. Every file goes through io/output_target.h (checked before the runs,
+// written to its own temporary file, renamed when complete). Exit codes: 0 done, 1 a run
+// stopped (blow-up, a write error or a full disk), 2 bad input (config, variants, output
+// directory or file, size limit), 128 + signal when interrupted (130 SIGINT, 143 SIGTERM,
+// 129 SIGHUP), with every variant's temporary file removed.
 #include "cli/compare_command.h"
 
 #include <yaml-cpp/yaml.h>
@@ -11,6 +15,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/output_limits.h"
 #include "cli/plot_script.h"
 #include "control/traction_controller.h"
 #include "core/errors.h"
@@ -31,16 +37,27 @@
 #include "core/units.h"
 #include "io/comparison_metrics.h"
 #include "powertrain/drive_table.h"
+#include "io/config_node.h"
 #include "io/hdf5_result_writer.h"
+#include "io/output_target.h"
 #include "io/scenario_loader.h"
 
 namespace locosim {
 namespace {
 
+std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
+extern "C" void onCompareSignal(int signal) {
+  g_signal.store(signal);
+  g_interrupted.store(true);
+}
+
 struct CompareOptions {
   std::string config;
   std::string variants;
   std::string output_dir = "results";
+  CLI::Option* output_option = nullptr;
+  double max_output_gb = kDefaultMaxOutputGb;
   bool plot = true;
   int jobs = 0;  // 0: one thread per variant
 };
@@ -52,6 +69,7 @@ struct Variant {
   ComparisonFigures figures;
   double wall_s = 0.0;
   std::string error;
+  int exit_code = 0;  // of this variant's run: 1 stopped or not written, 2 bad input, 128+ interrupted
 };
 
 std::vector<Variant> parseVariants(const std::string& text) {
@@ -114,14 +132,18 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
     for (double share : f.bogie_torque_share) row.push_back(fixed(share, 4));
     rows.push_back(row);
   }
-  std::ofstream csv(base + "_summary.csv");
+  OutputFile csv_file(base + "_summary.csv");
+  std::ofstream csv(csv_file.temporaryPath());
   for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
   csv << "\n";
   for (const auto& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << row[i];
     csv << "\n";
   }
-  std::ofstream md(base + "_summary.md");
+  csv.close();
+  if (!csv) throw OutputError(csv_file.target(), "the write failed (disk full or file too large?)");
+  OutputFile md_file(base + "_summary.md");
+  std::ofstream md(md_file.temporaryPath());
   md << "# Comparison: " << std::filesystem::path(base).filename().string() << "\n\n";
   md << "Traction phase: from the first row with notch > 0 until the target speed ("
      << (std::isfinite(target_kmh) ? fixed(target_kmh, 1) + " km/h" : std::string("none: to the end")) << ").\n"
@@ -147,6 +169,10 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
   perAxle("max creep", 6 + axles);
   perAxle("slip energy [kJ]", 6 + 2 * axles);
   perAxle("share of the bogie's torque", 6 + 3 * axles);
+  md.close();
+  if (!md) throw OutputError(md_file.target(), "the write failed (disk full or file too large?)");
+  csv_file.commit();
+  md_file.commit();
 }
 
 int compareCommand(const CompareOptions& options) {
@@ -182,6 +208,17 @@ int compareCommand(const CompareOptions& options) {
       v.scenario.name = stem + "_" + v.label;
       v.output = (std::filesystem::path(options.output_dir) / (v.scenario.name + ".h5")).string();
     }
+    // The output directory and every file written into it, before anything runs.
+    const bool default_dir = options.output_option->count() == 0;
+    checkOutputDirectory(options.output_dir, default_dir ? MissingDirectory::Create : MissingDirectory::Refuse);
+    std::vector<InputFile> inputs = variants.front().scenario.input_files;
+    inputs.push_back({"config file", options.config});
+    for (const Variant& v : variants) {
+      inputs.insert(inputs.end(), v.scenario.input_files.begin(), v.scenario.input_files.end());
+      checkOutputTarget(v.output, inputs);
+    }
+    const std::string base = (std::filesystem::path(options.output_dir) / stem).string();
+    for (const char* suffix : {"_summary.csv", "_summary.md", "_comparison.png"}) checkOutputTarget(base + suffix, inputs);
   } catch (const ConfigError& e) {
     std::cerr << "locosim: error: " << e.what() << "\n";
     return 2;
@@ -190,16 +227,36 @@ int compareCommand(const CompareOptions& options) {
   const std::size_t jobs = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : variants.size();
   std::printf("comparing %zu variants of %s, %zu at a time, on %u cores\n", variants.size(), options.config.c_str(),
               jobs, std::thread::hardware_concurrency());
+  std::fflush(stdout);
+  std::signal(SIGINT, onCompareSignal);
+  std::signal(SIGTERM, onCompareSignal);
+  std::signal(SIGHUP, onCompareSignal);
   const auto start = std::chrono::steady_clock::now();
-  auto runVariant = [](Variant& v) {
+  const double max_bytes = options.max_output_gb * 1e9;
+  const std::string limit_option = "--max-output-gb (now " + ConfigNode::numberText(options.max_output_gb) + ")";
+  auto runVariant = [&](Variant& v) {
     const auto begin = std::chrono::steady_clock::now();
     try {
+      if (g_interrupted.load()) throw RunCancelled("not started");
       Hdf5ResultWriter writer(v.output);
+      writer.limitSize(resultRows(v.scenario), max_bytes, limit_option);
       ComparisonMetrics metrics(writer, v.scenario.target_speed_m_s);
-      runScenario(v.scenario, metrics);
+      RunMonitor monitor;
+      monitor.cancel = &g_interrupted;
+      runScenario(v.scenario, metrics, monitor);
       v.figures = metrics.figures();
+    } catch (const RunCancelled& e) {
+      v.error = e.what();
+      v.exit_code = 128 + (g_signal.load() > 0 ? g_signal.load() : SIGINT);
+    } catch (const ConfigError& e) {
+      v.error = e.what();
+      v.exit_code = 2;
+    } catch (const OutputError& e) {
+      v.error = e.what();
+      v.exit_code = -1;  // reported as "locosim: error: writing …", exit 1
     } catch (const std::exception& e) {
       v.error = e.what();
+      v.exit_code = 1;
     }
     v.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
@@ -213,19 +270,38 @@ int compareCommand(const CompareOptions& options) {
   for (auto& thread : threads) thread.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double sum = 0.0;
-  int failures = 0;
+  if (g_interrupted.load()) {
+    const int signal = g_signal.load() > 0 ? g_signal.load() : SIGINT;
+    std::cerr << "locosim: comparison interrupted (" << signalName(signal) << "); the variants that had not finished left no file\n";
+    return 128 + signal;
+  }
+  int exit_code = 0;
   for (const Variant& v : variants) {
     sum += v.wall_s;
-    if (!v.error.empty()) {
+    if (v.exit_code == -1) {
+      std::cerr << "locosim: error: " << v.error << "\n";
+      exit_code = std::max(exit_code, 1);
+    } else if (v.exit_code == 2) {
+      std::cerr << "locosim: error: variant " << v.label << ": " << v.error << "\n";
+      exit_code = 2;
+    } else if (v.exit_code != 0) {
       std::cerr << "locosim: variant " << v.label << " stopped: " << v.error << "\n";
-      ++failures;
+      exit_code = std::max(exit_code, 1);
     } else {
       std::printf("  %-34s %.3f s wall -> %s\n", v.label.c_str(), v.wall_s, v.output.c_str());
     }
   }
-  if (failures) return 1;
+  if (exit_code) {
+    Hdf5ResultWriter::exitIfFileAbandoned(exit_code);
+    return exit_code;
+  }
   const std::string base = (std::filesystem::path(options.output_dir) / stem).string();
-  writeSummary(base, variants, mpsToKmh(variants.front().scenario.target_speed_m_s));
+  try {
+    writeSummary(base, variants, mpsToKmh(variants.front().scenario.target_speed_m_s));
+  } catch (const OutputError& e) {
+    std::cerr << "locosim: error: " << e.what() << "\n";
+    return 1;
+  }
   std::printf("all variants in %.3f s wall (sum of the variants' own wall times %.3f s): %s_summary.csv, %s_summary.md\n",
               wall, sum, base.c_str(), base.c_str());
   std::fflush(stdout);  // our lines before the script's
@@ -253,7 +329,14 @@ void addCompareCommand(CLI::App& app, int& exit_code) {
                       "{" + tractionDriveNames() + "},\n"
                       "e.g. locomotive:dc_series_parallel,bogie:ac_induction,axle:ac_induction")
       ->required();
-  compare->add_option("-o,--output-dir", options->output_dir, "directory for the results (default: results)");
+  options->output_option = compare->add_option(
+      "-o,--output-dir", options->output_dir,
+      "directory for the results (default: results, created if missing; a directory given here is\n"
+      "created if its parent exists)");
+  compare->add_option("--max-output-gb", options->max_output_gb,
+                      "refuse a variant whose results would exceed this size [GB] (default " +
+                          ConfigNode::numberText(kDefaultMaxOutputGb) + ")")
+      ->check(CLI::PositiveNumber);
   compare->add_flag("!--no-plot", options->plot, "do not draw the comparison plot");
   compare->add_option("-j,--jobs", options->jobs, "variants run at a time (default: all at once, one thread each)")
       ->check(CLI::Range(1, 64));

@@ -1,7 +1,10 @@
-// locosim — `locosim run CONFIG [-o FILE.h5] [--quiet]`.
-// Owns: loading the scenario, running it into a temporary HDF5 file renamed on success,
-// the progress bar, Ctrl-C handling and the one-line summary. Exit codes: 0 done,
-// 1 the run stopped (blow-up, runaway slip, I/O), 2 bad input, 130 interrupted.
+// locosim — `locosim run CONFIG [-o FILE.h5] [--max-output-gb N] [--quiet]`.
+// Owns: loading the scenario, checking the output target (io/output_target.h) and the
+// result size before the first step, running it into a temporary HDF5 file renamed on
+// success, the progress bar, signal handling and the one-line summary. Exit codes: 0 done,
+// 1 the run stopped (blow-up, runaway slip, a write error or a full disk), 2 bad input
+// (config, output target, size limit), 128 + signal when interrupted (130 SIGINT, 143 SIGTERM,
+// 129 SIGHUP); no result or temporary file is left by a run that did not finish.
 #include "cli/run_command.h"
 
 #include <atomic>
@@ -15,18 +18,27 @@
 #include "cli/progress_bar.h"
 #include "core/errors.h"
 #include "core/scenario_runner.h"
+#include "cli/output_limits.h"
+#include "io/config_node.h"
 #include "io/hdf5_result_writer.h"
+#include "io/output_target.h"
 #include "io/scenario_loader.h"
 
 namespace locosim {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+std::atomic<int> g_signal{0};
+extern "C" void onInterrupt(int signal) {
+  g_signal.store(signal);
+  g_interrupted.store(true);
+}
 
 struct RunOptions {
   std::string config;
   std::string output;
+  CLI::Option* output_option = nullptr;
+  double max_output_gb = kDefaultMaxOutputGb;
   bool quiet = false;
 };
 
@@ -38,12 +50,24 @@ int runCommand(const RunOptions& options) {
     std::cerr << "locosim: error: " << e.what() << "\n";
     return 2;
   }
-  const std::string output = options.output.empty() ? "results/" + scenario.name + ".h5" : options.output;
+  const bool default_output = options.output_option->count() == 0;
+  const std::string output = default_output ? "results/" + scenario.name + ".h5" : options.output;
+  try {
+    checkOutputTarget(output, scenario.input_files, default_output ? MissingDirectory::Create : MissingDirectory::Refuse);
+  } catch (const ConfigError& e) {
+    std::cerr << "locosim: error: " << e.what() << "\n";
+    return 2;
+  }
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
+  std::signal(SIGHUP, onInterrupt);
+  bool bar_shown = false;
   try {
     Hdf5ResultWriter writer(output);
+    writer.limitSize(resultRows(scenario), options.max_output_gb * 1e9, "--max-output-gb (now " +
+                     ConfigNode::numberText(options.max_output_gb) + ")");
     ProgressBar bar(!options.quiet);
+    bar_shown = bar.shown();
     RunMonitor monitor;
     monitor.progress = [&bar](double fraction) { bar.update(fraction); };
     monitor.cancel = &g_interrupted;
@@ -54,13 +78,22 @@ int runCommand(const RunOptions& options) {
                 summary.wall_time_s, summary.realTimeFactor(), output.c_str());
     return 0;
   } catch (const RunCancelled& e) {
-    std::cerr << "\nlocosim: " << e.what() << "; no result file written\n";
-    return 130;
+    const int signal = g_signal.load();
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: " << e.what() << " (" << signalName(signal)
+              << "); no result file written\n";
+    return 128 + (signal > 0 ? signal : SIGINT);
   } catch (const SimulationError& e) {
-    std::cerr << "\nlocosim: run stopped: " << e.what() << "; no result file written\n";
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: run stopped: " << e.what() << "; no result file written\n";
+    return 1;
+  } catch (const ConfigError& e) {  // the size limit, checked when the model declares its channels
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: error: " << e.what() << "\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: error: " << e.what() << "\n";
+    Hdf5ResultWriter::exitIfFileAbandoned(1);
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "\nlocosim: error: " << e.what() << "\n";
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: error: " << e.what() << "\n";
     return 1;
   }
 }
@@ -72,7 +105,13 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write every signal to an HDF5 file.");
   run->add_option("CONFIG", options->config, "scenario config file (YAML), e.g. configs/case1_constant_speed.yaml")
       ->required();
-  run->add_option("-o,--output", options->output, "result file (default: results/<config name>.h5)");
+  options->output_option = run->add_option(
+      "-o,--output", options->output,
+      "result file (default: results/<config name>.h5); must not exist or be a regular file, never an input");
+  run->add_option("--max-output-gb", options->max_output_gb,
+                  "refuse a run whose results would exceed this size [GB] (default " +
+                      ConfigNode::numberText(kDefaultMaxOutputGb) + ")")
+      ->check(CLI::PositiveNumber);
   run->add_flag("-q,--quiet", options->quiet, "no progress bar (it is also off when stderr is not a terminal)");
   run->callback([options, &exit_code]() { exit_code = runCommand(*options); });
 }

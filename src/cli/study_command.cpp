@@ -5,7 +5,9 @@
 // control [kN], the DC axles' creeps and generator voltage, the induction axles' creeps and
 // torques and the inverter's stator frequency), printing the peak of
 // each curve, and drawing the figure with scripts/plot_adhesion_study.py when available.
-// The CSV is written under a temporary name and renamed when complete. Exit 0, or 2 for bad input.
+// The CSV is written to a temporary file of its own and renamed when complete; the CSV and PNG
+// paths are checked first (io/output_target.h). Exit 0, 1 when the CSV cannot be written
+// (one line: "writing <file>: <cause>"), or 2 for bad input (config, output directory or file).
 #include "cli/study_command.h"
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 
 #include "cli/plot_script.h"
 #include "core/errors.h"
+#include "io/output_target.h"
 #include "studies/adhesion_curve_study.h"
 
 namespace locosim {
@@ -26,22 +29,31 @@ namespace {
 struct StudyOptions {
   std::string config;
   std::string output_dir = "results";
+  CLI::Option* output_option = nullptr;
   bool plot = true;
 };
 
 int studyCommand(const StudyOptions& options) {
   AdhesionCurveStudy study;
+  std::string csv, png;
   try {
     study = loadAdhesionCurveStudy(options.config);
+    checkOutputDirectory(options.output_dir,
+                         options.output_option->count() == 0 ? MissingDirectory::Create : MissingDirectory::Refuse);
+    csv = (std::filesystem::path(options.output_dir) / (study.name + ".csv")).string();
+    png = (std::filesystem::path(options.output_dir) / (study.name + ".png")).string();
+    std::vector<InputFile> inputs = {{"config file", options.config}};
+    if (!study.induction.data_file.empty()) inputs.push_back({"induction drive file", study.induction.data_file});
+    checkOutputTarget(csv, inputs);
+    if (options.plot) checkOutputTarget(png, inputs);
   } catch (const ConfigError& e) {
     std::cerr << "locosim: error: " << e.what() << "\n";
     return 2;
   }
   const std::vector<AdhesionCurvePoint> points = runAdhesionCurveStudy(study);
-  std::filesystem::create_directories(options.output_dir);
-  const std::string csv = (std::filesystem::path(options.output_dir) / (study.name + ".csv")).string();
-  {
-    std::ofstream out(csv + ".partial");
+  try {
+    OutputFile file(csv);
+    std::ofstream out(file.temporaryPath());
     out << "reference_creep,dc_locomotive_kN,ac_bogie_induction_kN,ac_bogie_torque_source_kN,ac_individual_kN,"
            "dc_creep_axle1,dc_creep_axle2,dc_creep_axle3,dc_voltage_V,"
            "induction_creep_axle1,induction_creep_axle2,induction_creep_axle3,"
@@ -60,8 +72,13 @@ int studyCommand(const StudyOptions& options) {
                     p.induction_frequency_Hz);
       out << line;
     }
+    out.close();
+    if (!out) throw OutputError(csv, "the write failed (disk full or file too large?)");
+    file.commit();
+  } catch (const OutputError& e) {
+    std::cerr << "locosim: error: " << e.what() << "\n";
+    return 1;
   }
-  std::filesystem::rename(csv + ".partial", csv);
   auto peak = [&](double AdhesionCurvePoint::*member, const char* label) {
     // NaN (a point the drive cannot reach) never wins.
     const auto best = std::max_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
@@ -81,7 +98,6 @@ int studyCommand(const StudyOptions& options) {
   peak(&AdhesionCurvePoint::ac_individual_N, "AC individual control");
   std::fflush(stdout);  // our lines before the script's
   if (options.plot && plotScriptAvailable("plot_adhesion_study.py")) {
-    const std::string png = (std::filesystem::path(options.output_dir) / (study.name + ".png")).string();
     if (!runPlotScript("plot_adhesion_study.py", {csv, "-o", png, "--title", study.description}))
       std::cerr << "locosim: the study plot failed (the CSV is complete)\n";
   }
@@ -96,7 +112,10 @@ void addStudyCommand(CLI::App& app, int& exit_code) {
       "study", "Run a quasi-static study config (study: adhesion_curves reproduces Fig 6.4: tractive effort\n"
                "of one bogie against creep for DC locomotive, AC bogie and AC individual-axle control).");
   study->add_option("CONFIG", options->config, "study config file, e.g. configs/fig64_adhesion_curves.yaml")->required();
-  study->add_option("-o,--output-dir", options->output_dir, "directory for the CSV and PNG (default: results)");
+  options->output_option = study->add_option(
+      "-o,--output-dir", options->output_dir,
+      "directory for the CSV and PNG (default: results, created if missing; a directory given here\n"
+      "is created if its parent exists)");
   study->add_flag("!--no-plot", options->plot, "do not draw the figure");
   study->callback([options, &exit_code]() { exit_code = studyCommand(*options); });
 }

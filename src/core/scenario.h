@@ -6,7 +6,9 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "core/input_file.h"
 #include "core/units.h"
 
 #include "contact/friction_library.h"
@@ -24,6 +26,8 @@
 namespace locosim {
 
 struct SimulationSettings {
+  /// The most steps a run may have (duration_s / step_s) [-].
+  static constexpr double kMaxSteps = 5e8;
   double duration_s = 10.0;
   double step_s = 1e-3;              ///< fixed integration step [s]
   int control_every_steps = 1;       ///< control period = control_every_steps·step_s
@@ -56,6 +60,9 @@ struct Scenario {
   std::string source_file;       ///< path of the config file
   std::string resolved_config;   ///< the config with every default filled in (YAML text)
   std::string description;
+  /// Every file the scenario was read from (config, model YAML and URDF, drive data):
+  /// output targets are checked against them.
+  std::vector<InputFile> input_files;
 
   std::string model = "single_wheelset";
   SimulationSettings simulation;

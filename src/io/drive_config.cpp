@@ -40,6 +40,7 @@ void readInductionDrive(const ConfigNode& node, InductionDriveParameters& p) {
     data.rejectUnknownKeys();
     std::ifstream in(path);
     p.data_file_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    p.data_file = path;
   } else {
     readInductionData(node, p);
   }

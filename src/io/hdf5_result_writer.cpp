@@ -6,10 +6,16 @@
 #include "io/hdf5_result_writer.h"
 
 #include <H5Cpp.h>
+#include <fcntl.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <atomic>
 #include <condition_variable>
+#include <cstring>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -18,6 +24,8 @@
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
+#include "core/errors.h"
 
 namespace locosim {
 
@@ -49,6 +57,37 @@ const H5::PredType& nativeType(ChannelType type) {
   return H5::PredType::NATIVE_DOUBLE;
 }
 
+/// A file was left open by abandon(): the process must not run HDF5's exit-time cleanup.
+std::atomic<bool> g_abandoned{false};
+
+/// Turns HDF5 error printing off for the calling thread (the error stack is per thread).
+void silenceHdf5() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  H5::Exception::dontPrint();
+}
+
+/// The cause of a failed HDF5 call: the system's error (errno of the failed write, e.g.
+/// "No space left on device"), else HDF5's own message.
+std::string causeOf(const H5::Exception& e, int saved_errno) {
+  if (saved_errno != 0) return std::strerror(saved_errno);
+  const std::string detail = e.getDetailMsg();
+  return detail.empty() ? std::string("HDF5 error") : detail;
+}
+
+/// Runs `body` (HDF5 calls); an HDF5 failure becomes OutputError(file, cause).
+/// `failed` is set when it does.
+template <typename Body>
+void guarded(const std::string& file, std::atomic<bool>& failed, Body&& body) {
+  errno = 0;
+  try {
+    body();
+  } catch (const H5::Exception& e) {
+    const int saved = errno;
+    failed = true;
+    throw OutputError(file, causeOf(e, saved));
+  }
+}
+
 std::string parentOf(const std::string& path) {
   const std::size_t slash = path.rfind('/');
   return slash == 0 || slash == std::string::npos ? "/" : path.substr(0, slash);
@@ -57,7 +96,9 @@ std::string parentOf(const std::string& path) {
 }  // namespace
 
 struct Hdf5ResultWriter::File {
-  H5::H5File h5;
+  // A pointer so that a file whose close failed (a full disk when flushing) is never closed a
+  // second time by its destructor: HDF5 crashes on that; the object is then left unfreed.
+  std::unique_ptr<H5::H5File> h5;
   ChannelLayout layout;
   std::vector<H5::DataSet> datasets;
   std::set<std::string> groups{"/"};
@@ -81,19 +122,19 @@ struct Hdf5ResultWriter::File {
   std::exception_ptr error;
 
   H5::Group openGroup(const std::string& path) {
-    if (path.empty() || path == "/") return h5.openGroup("/");
+    if (path.empty() || path == "/") return h5->openGroup("/");
     std::size_t start = 1;
     while (start <= path.size()) {
       const std::size_t end = path.find('/', start);
       const std::string partial = path.substr(0, end == std::string::npos ? path.size() : end);
       if (!groups.count(partial)) {
-        h5.createGroup(partial);
+        h5->createGroup(partial);
         groups.insert(partial);
       }
       if (end == std::string::npos) break;
       start = end + 1;
     }
-    return h5.openGroup(path);
+    return h5->openGroup(path);
   }
 
   /// Appends `rows` rows of the column-major `block` to every dataset.
@@ -136,7 +177,38 @@ struct Hdf5ResultWriter::File {
     rows_written += rows;
   }
 
+  std::string target;  // the final path, for messages
+  std::atomic<bool> failed{false};  // an HDF5 call on this file failed
+
+  /// Closes the datasets and the file (HDF5 lock held); a failed close leaves `h5` unfreed.
+  void closeFile() {
+    datasets.clear();
+    if (!h5) return;
+    try {
+      h5->close();
+    } catch (...) {
+      h5.release();  // NOLINT: deliberately not destroyed (see h5)
+      throw;
+    }
+    h5.reset();
+  }
+
+  /// Leaves a file whose writes failed open, unfreed: closing it makes HDF5 flush and
+  /// truncate it again, which fails on the same full disk, and a file whose close failed
+  /// crashes HDF5 when it is touched again (at the latest at exit). The library closes it,
+  /// quietly, when the process ends; the temporary file's name is removed by then.
+  void abandon() {
+    g_abandoned = true;
+    new std::vector<H5::DataSet>(std::move(datasets));  // NOLINT: deliberately not destroyed
+    datasets.clear();
+    h5.release();  // NOLINT: deliberately not destroyed
+  }
+
   void runWriter() {
+    {
+      std::lock_guard<std::mutex> library(hdf5Library());
+      silenceHdf5();
+    }
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
       changed.wait(lock, [this] { return pending || stop; });
@@ -145,7 +217,7 @@ struct Hdf5ResultWriter::File {
       std::exception_ptr failure;
       try {
         std::lock_guard<std::mutex> library(hdf5Library());
-        writeBlock(writing.get(), rows_writing);
+        guarded(target, failed, [&] { writeBlock(writing.get(), rows_writing); });
       } catch (...) {
         failure = std::current_exception();
       }
@@ -188,17 +260,13 @@ struct Hdf5ResultWriter::File {
 };
 
 Hdf5ResultWriter::Hdf5ResultWriter(std::string path, int rows_per_block)
-    : path_(std::move(path)), rows_per_block_(rows_per_block) {
-  const std::filesystem::path parent = std::filesystem::path(path_).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+    : path_(std::move(path)), output_(path_), rows_per_block_(rows_per_block) {
   file_ = std::make_unique<File>();
+  file_->target = path_;
   std::lock_guard<std::mutex> library(hdf5Library());
-  H5::Exception::dontPrint();
-  try {
-    file_->h5 = H5::H5File(temporaryPath(), H5F_ACC_TRUNC);
-  } catch (const H5::Exception& e) {
-    throw std::runtime_error("cannot create result file " + temporaryPath() + ": " + e.getDetailMsg());
-  }
+  silenceHdf5();
+  // The temporary file was created exclusively by output_ and is ours: truncating it harms no one.
+  guarded(path_, file_->failed, [&] { file_->h5 = std::make_unique<H5::H5File>(temporaryPath(), H5F_ACC_TRUNC); });
 }
 
 Hdf5ResultWriter::~Hdf5ResultWriter() {
@@ -206,20 +274,44 @@ Hdf5ResultWriter::~Hdf5ResultWriter() {
   file_->stopWriter();
   try {
     std::lock_guard<std::mutex> library(hdf5Library());
-    file_->datasets.clear();
-    file_->h5.close();
+    if (file_->failed)
+      file_->abandon();
+    else
+      file_->closeFile();
   } catch (...) {
   }
-  std::remove(temporaryPath().c_str());
+  output_.discard();
+}
+
+void Hdf5ResultWriter::exitIfFileAbandoned(int exit_code) {
+  if (!g_abandoned.load()) return;
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(exit_code);  // no exit-time HDF5 cleanup: it would crash on the abandoned file
+}
+
+void Hdf5ResultWriter::limitSize(long long rows, double max_bytes, std::string what) {
+  limit_rows_ = rows;
+  limit_bytes_ = max_bytes;
+  limit_option_ = std::move(what);
 }
 
 void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   File& f = *file_;
+  if (limit_rows_ >= 0) {
+    const double bytes = static_cast<double>(limit_rows_) * layout.rowSize() * 8.0;
+    if (bytes > limit_bytes_)
+      throw ConfigError("the results would take about " + formatBytes(bytes) + " (" + std::to_string(limit_rows_) +
+                        " rows x " + std::to_string(layout.rowSize()) + " columns x 8 bytes), more than the limit of " +
+                        formatBytes(limit_bytes_) + "; shorten simulation.duration_s, lengthen simulation.step_s, or raise " +
+                        limit_option_);
+  }
   std::unique_lock<std::mutex> library(hdf5Library());
   f.layout = layout;
   f.block_rows = static_cast<hsize_t>(rows_per_block_);
   f.filling.reset(new double[f.block_rows * layout.rowSize()]);
   f.writing.reset(new double[f.block_rows * layout.rowSize()]);
+  guarded(path_, file_->failed, [&] {
   for (const ChannelSpec& spec : layout.channels()) {
     f.openGroup(parentOf(spec.path));
     const int rank = spec.columns == 1 ? 1 : 2;
@@ -232,11 +324,12 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
     properties.setFillTime(H5D_FILL_TIME_NEVER);  // every chunk is written whole: no fill pass
     H5::DSetAccPropList access;
     access.setChunkCache(0, 0, 1.0);  // whole chunks go straight to the file, not via a cache copy
-    H5::DataSet dataset = f.h5.createDataSet(spec.path, nativeType(spec.type), space, properties, access);
+    H5::DataSet dataset = f.h5->createDataSet(spec.path, nativeType(spec.type), space, properties, access);
     writeStringAttribute(dataset, "units", spec.unit);
     writeStringAttribute(dataset, "description", spec.description);
     f.datasets.push_back(dataset);
   }
+  });
   library.unlock();
   f.thread = std::thread([&f] { f.runWriter(); });
 }
@@ -252,20 +345,24 @@ void Hdf5ResultWriter::appendRow(const double* row) {
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name, const std::string& value) {
   file_->waitIdle();
   std::lock_guard<std::mutex> library(hdf5Library());
-  H5::Group g = file_->openGroup(group);
-  writeStringAttribute(g, name, value);
+  guarded(path_, file_->failed, [&] {
+    H5::Group g = file_->openGroup(group);
+    writeStringAttribute(g, name, value);
+  });
 }
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name,
                                     const std::vector<double>& value, const std::string& unit) {
   file_->waitIdle();
   std::lock_guard<std::mutex> library(hdf5Library());
-  H5::Group g = file_->openGroup(group);
-  const hsize_t dims[1] = {value.size()};
-  H5::DataSpace space = value.size() == 1 ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(1, dims);
-  H5::Attribute attribute = g.createAttribute(name, H5::PredType::NATIVE_DOUBLE, space);
-  attribute.write(H5::PredType::NATIVE_DOUBLE, value.data());
-  if (!unit.empty()) writeStringAttribute(g, name + "_units", unit);
+  guarded(path_, file_->failed, [&] {
+    H5::Group g = file_->openGroup(group);
+    const hsize_t dims[1] = {value.size()};
+    H5::DataSpace space = value.size() == 1 ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(1, dims);
+    H5::Attribute attribute = g.createAttribute(name, H5::PredType::NATIVE_DOUBLE, space);
+    attribute.write(H5::PredType::NATIVE_DOUBLE, value.data());
+    if (!unit.empty()) writeStringAttribute(g, name + "_units", unit);
+  });
 }
 
 void Hdf5ResultWriter::commit() {
@@ -275,14 +372,14 @@ void Hdf5ResultWriter::commit() {
   f.stopWriter();
   {
     std::lock_guard<std::mutex> library(hdf5Library());
-    f.datasets.clear();
-    f.h5.close();
+    // Flush first: a flush that fails (full disk) leaves the file valid, to be discarded by
+    // the destructor; a close that fails would not.
+    guarded(path_, file_->failed, [&] { f.h5->flush(H5F_SCOPE_GLOBAL); });
+    guarded(path_, file_->failed, [&] { f.closeFile(); });
   }
-  // Remove an older result first: renaming over an existing file makes ext4 flush the new
-  // one to disk synchronously (auto_da_alloc), which costs more than the whole run.
-  std::error_code ignored;
-  std::filesystem::remove(path_, ignored);
-  std::filesystem::rename(temporaryPath(), path_);
+  // rename(2) replaces an earlier result atomically; nothing is removed first, so a failure
+  // anywhere before this line leaves an earlier complete file as it was.
+  output_.commit();
   committed_ = true;
 }
 

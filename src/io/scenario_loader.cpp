@@ -24,6 +24,14 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   sim.duration_s = node.number("duration_s", NumberRule::above(0.0, 1e6, "s"));
   sim.step_s = node.number("step_s", NumberRule::above(0.0, 0.1, "s"));
   const double steps = sim.duration_s / sim.step_s;
+  if (!(steps >= 0.5))
+    node.fail("duration_s", "gives " + ConfigNode::numberText(steps) + " steps of simulation.step_s = " +
+                                ConfigNode::numberText(sim.step_s) + " s; a run needs at least one step");
+  if (!(steps <= SimulationSettings::kMaxSteps))
+    node.fail("step_s", "gives " + ConfigNode::numberText(steps) + " steps for duration_s = " +
+                            ConfigNode::numberText(sim.duration_s) + " s; at most " +
+                            ConfigNode::numberText(SimulationSettings::kMaxSteps) +
+                            " are allowed (a longer step or a shorter duration)");
   if (std::fabs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps))
     node.fail("duration_s", "must be a whole multiple of simulation.step_s = " + std::to_string(sim.step_s) + " s");
   const double control_period = node.number("control_period_s", sim.step_s, NumberRule::above(0.0, 1.0, "s"));
@@ -65,6 +73,14 @@ void readLocomotiveModel(const ConfigNode& node, Scenario& sc) {
   sc.wheelset.pitch_inertia_kg_m2 = description->bodies()[LocomotiveDescription::wheelsetBody(0)].inertia[1];
   sc.train.frontal_area_m2 = node.number("frontal_area_m2", NumberRule::above(0.0, 50.0, "m^2"));
   sc.contact = description->contact().patch;  // default patch; a `contact` section overrides it
+  sc.input_files.push_back({"model file", path});
+  try {  // the URDF the model file names (already read and checked by LocomotiveDescription::load)
+    const YAML::Node model = YAML::LoadFile(path);
+    if (model["urdf"] && model["urdf"].IsScalar())
+      sc.input_files.push_back(
+          {"URDF", (std::filesystem::path(path).parent_path() / model["urdf"].as<std::string>()).string()});
+  } catch (const YAML::Exception&) {
+  }
   sc.locomotive = std::move(description);
 }
 
@@ -257,6 +273,7 @@ void readControl(const ConfigNode& node, Scenario& sc) {
 Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   Scenario sc;
   sc.source_file = root.fileName();
+  if (std::filesystem::is_regular_file(sc.source_file)) sc.input_files.push_back({"config file", sc.source_file});
   sc.name = name;
   sc.description = root.text("description", "");
   sc.model = root.choice("model", kModels);
@@ -282,6 +299,7 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
       root.child("control").fail("configuration", "cannot be driven by power_plant.drive = " + sc.drive.name + ": " + refusal);
   }
   root.rejectUnknownKeys();
+  if (!sc.drive.induction.data_file.empty()) sc.input_files.push_back({"induction drive file", sc.drive.induction.data_file});
   sc.resolved_config = root.resolvedText();
   return sc;
 }

@@ -38,6 +38,7 @@ struct InductionDriveParameters {
   double max_current_A = 0.0;             ///< stator current limit per motor, rms [A]
   FrequencyReference frequency_reference = FrequencyReference::Mean;
   std::string data_file_text;             ///< the drive file the data came from, if any (for results)
+  std::string data_file;                  ///< that file's path, if any
 };
 
 /// Text names of FrequencyReference: "mean", "fastest", "slowest".

@@ -128,6 +128,10 @@ AdhesionCurveStudy loadAdhesionCurveStudy(const std::string& path) {
   st.creep_max = sweep.number("max", NumberRule::above(0.0, 1.0, "1"));
   st.creep_step = sweep.number("step", NumberRule::above(0.0, 0.1, "1"));
   if (!(st.creep_max > st.creep_min)) sweep.fail("max", "must be greater than reference_creep.min");
+  const double points = std::floor((st.creep_max - st.creep_min) / st.creep_step + 1e-9) + 1.0;
+  if (!(points <= kMaxAdhesionCurvePoints))
+    sweep.fail("step", "gives " + ConfigNode::numberText(points) + " points from min to max; at most " +
+                           ConfigNode::numberText(kMaxAdhesionCurvePoints) + " are allowed (a larger step)");
   root.rejectUnknownKeys();
   return st;
 }

@@ -27,6 +27,9 @@
 
 namespace locosim {
 
+/// The most reference-creep points a study grid may have (as `locosim curve`).
+constexpr double kMaxAdhesionCurvePoints = 1e6;
+
 struct AdhesionCurveStudy {
   std::string name, description, source_file;
   double speed_m_s = 0.0;

@@ -82,14 +82,16 @@ TEST(Hdf5ResultWriter, WritesChunkedDatasetsWithUnitsAndRenamesOnCommit) {
 TEST(Hdf5ResultWriter, LeavesNothingWhenNotCommitted) {
   const std::string path = (std::filesystem::temp_directory_path() / "locosim_writer_abort.h5").string();
   std::filesystem::remove(path);
+  std::string temporary;
   {
     Hdf5ResultWriter writer(path, 4);
+    temporary = writer.temporaryPath();
     writer.begin(smallLayout());
     const double row[7] = {0, 1, 2, 3, 1, 1, 1};
     for (int r = 0; r < 9; ++r) writer.appendRow(row);
   }  // destroyed without commit: the run failed
   EXPECT_FALSE(std::filesystem::exists(path));
-  EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
+  EXPECT_FALSE(std::filesystem::exists(temporary));
 }
 
 TEST(Hdf5ResultWriter, WritersInParallelThreadsProduceCompleteFiles) {
