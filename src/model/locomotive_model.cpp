@@ -282,7 +282,9 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     return creepSubsteps(h, worst, t, [] { return std::string("creep dynamics of the stiffest wheelset"); });
   };
 
-  const long long progress_every = std::max<long long>(1, steps / 200);
+  // Progress and the cancel flag every 0.5 % of the run, and at least every 1000 steps, so a
+  // signal ends even a very long run promptly.
+  const long long progress_every = std::clamp<long long>(steps / 200, 1, 1000);
   SimTK::Vector q_pred(n_q), u_pred(n_u), qdot1(n_q), udot1(n_u);
   auto heun = [&](double t, double hs, const std::array<double, kAxles>& Ta, const std::array<double, kAxles>& Tb,
                   bool first_already_evaluated) {

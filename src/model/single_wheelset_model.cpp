@@ -135,7 +135,9 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
                             messageNumber(sample.creep) + " exceeds simulation.max_creep = " + messageNumber(sim.max_creep));
   };
 
-  const long long progress_every = std::max<long long>(1, steps / 200);
+  // Progress and the cancel flag every 0.5 % of the run, and at least every 1000 steps, so a
+  // signal ends even a very long run promptly.
+  const long long progress_every = std::clamp<long long>(steps / 200, 1, 1000);
   for (long long n = 0; n < steps; ++n) {
     const double t = n * h;
     if (n % sim.control_every_steps == 0) {
