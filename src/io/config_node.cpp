@@ -6,8 +6,11 @@
 #include <filesystem>
 #include <functional>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "core/errors.h"
 
@@ -82,27 +85,92 @@ std::string NumberRule::describe() const {
 ConfigNode::ConfigNode(std::shared_ptr<Document> document, YAML::Node node, YAML::Node resolved, std::string path)
     : document_(std::move(document)), node_(node), resolved_(resolved), path_(std::move(path)) {}
 
+namespace {
+
+/// Throws for the first key that appears twice in one mapping, at any depth (yaml-cpp keeps
+/// both entries in the node and silently answers lookups with one of them).
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsMap()) {
+    std::vector<std::pair<std::string, YAML::Mark>> seen;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : oneLine(entry.first);
+      for (const auto& [other, mark] : seen)
+        if (other == key)
+          throw ConfigError(markText(file, entry.first.Mark()) + ": duplicate key '" + joinPath(path, key) +
+                            "' (first given at line " + std::to_string(mark.line + 1) +
+                            ", again at line " + std::to_string(entry.first.Mark().line + 1) +
+                            "); each key may appear only once in a mapping");
+      seen.emplace_back(key, entry.first.Mark());
+      rejectDuplicateKeys(entry.second, joinPath(path, key), file);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) rejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file);
+  }
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::loadText(const std::string& text, const std::string& name) {
   auto document = std::make_shared<Document>();
   document->file = name;
+  std::vector<YAML::Node> documents;
   try {
-    document->root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's guard against stack overflow says only "bad file"
+    throw ConfigError(markText(name, e.mark) + ": not valid YAML: nested too deep for the reader; expected a config "
+                      "a few levels deep");
+  } catch (const YAML::Exception& e) {
     throw ConfigError(markText(name, e.mark) + ": not valid YAML: " + e.msg);
   }
+  if (documents.size() > 1)
+    throw ConfigError(markText(name, documents[1].Mark()) + ": a second YAML document (after a '---' or '...' line); "
+                      "expected one document per file");
+  document->root = documents.empty() ? YAML::Node() : documents.front();
   if (!document->root.IsMap())
     throw ConfigError(name + ": expected a mapping of keys at the top level, found " + oneLine(document->root));
+  rejectDuplicateKeys(document->root, "", name);
   document->resolved = YAML::Node(YAML::NodeType::Map);
   return ConfigNode(document, document->root, document->resolved, "");
 }
 
+std::string ConfigNode::readInputFile(const std::string& path, const std::string& kind, std::uintmax_t max_bytes) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw ConfigError("(empty path): no such " + kind);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found) {
+    std::error_code link_ec;
+    if (fs::is_symlink(fs::symlink_status(path, link_ec)))
+      throw ConfigError(path + ": is a symbolic link to a missing file; expected a " + kind);
+    throw ConfigError(path + ": no such " + kind);
+  }
+  if (ec) throw ConfigError(path + ": cannot open the " + kind + ": " + ec.message());
+  if (status.type() == fs::file_type::directory)
+    throw ConfigError(path + ": is a directory; expected a " + kind);
+  if (status.type() != fs::file_type::regular) {
+    const char* what = status.type() == fs::file_type::fifo        ? "a FIFO (named pipe)"
+                       : status.type() == fs::file_type::character ? "a character device"
+                       : status.type() == fs::file_type::block     ? "a block device"
+                       : status.type() == fs::file_type::socket    ? "a socket"
+                                                                   : "not a regular file";
+    throw ConfigError(path + ": is " + what + "; expected a regular " + kind);
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw ConfigError(path + ": cannot read the " + kind + ": " + ec.message());
+  if (size > max_bytes)
+    throw ConfigError(path + ": is " + std::to_string(size) + " bytes; a " + kind + " may be at most " +
+                      std::to_string(max_bytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot read the " + kind);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw ConfigError(path + ": cannot read the " + kind);
+  return text;
+}
+
 ConfigNode ConfigNode::loadFile(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw ConfigError(path + ": no such config file");
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot read the config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return loadText(text.str(), path);
+  return loadText(readInputFile(path, "config file", kMaxFileBytes), path);
 }
 
 const std::string& ConfigNode::fileName() const { return document_->file; }
@@ -168,22 +236,68 @@ YAML::Node ConfigNode::value(const std::string& key) const {
 }
 
 namespace {
-/// Converts a scalar node to T; false if it is not a scalar or does not convert.
-template <class T>
-bool convertScalar(const YAML::Node& node, T& out) {
-  if (!node.IsScalar()) return false;
+/// Why a scalar node cannot be read as a number / integer / boolean ("" if it can): only plain
+/// (unquoted, untagged) scalars are values; quoted or tagged ones are text.
+std::string plainScalarProblem(const YAML::Node& node, const std::string& kind) {
+  if (!node.IsScalar()) return "is not a single value";
+  if (node.Tag() == "!") return "is quoted text, not " + kind + " (remove the quotes)";
+  if (node.Tag() != "?") return "is tagged '" + node.Tag() + "', not " + kind + " (remove the tag)";
+  return "";
+}
+
+bool matches(const std::string& text, const char* pattern) { return std::regex_match(text, std::regex(pattern)); }
+
+/// A decimal number: optional sign, digits with an optional fraction, optional exponent; no
+/// leading zero before another digit (010 would be octal in some YAML readers).
+std::string parseNumber(const YAML::Node& node, double& out) {
+  std::string problem = plainScalarProblem(node, "a number");
+  if (!problem.empty()) return problem;
+  const std::string& text = node.Scalar();
+  if (matches(text, "[-+]?0[0-9].*")) return "has a leading zero (octal-looking); write decimal numbers without it";
+  if (!matches(text, "[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?")) return "is not a number";
   try {
-    out = node.as<T>();
-    return true;
-  } catch (const YAML::BadConversion&) {
-    return false;
+    std::size_t used = 0;
+    out = std::stod(text, &used);
+    if (used != text.size()) return "is not a number";
+  } catch (const std::out_of_range&) {
+    return "is out of range";
+  } catch (const std::invalid_argument&) {
+    return "is not a number";
   }
+  return "";
+}
+
+/// A decimal integer: optional sign and digits, no leading zero (so 010 and 0x10 are errors).
+std::string parseInteger(const YAML::Node& node, long long& out) {
+  std::string problem = plainScalarProblem(node, "an integer");
+  if (!problem.empty()) return problem;
+  const std::string& text = node.Scalar();
+  if (matches(text, "[-+]?0[xXoObB].*")) return "is not a decimal integer (hexadecimal, octal and binary are not accepted)";
+  if (matches(text, "[-+]?0[0-9]+")) return "has a leading zero (octal-looking); write decimal integers without it";
+  if (!matches(text, "[-+]?[0-9]+")) return "is not an integer";
+  try {
+    out = std::stoll(text);
+  } catch (const std::exception&) {
+    return "is out of range";
+  }
+  return "";
+}
+
+/// Exactly `true` or `false` (not yes/no/on/off/y/n or other capitalisations).
+std::string parseBoolean(const YAML::Node& node, bool& out) {
+  std::string problem = plainScalarProblem(node, "a boolean");
+  if (!problem.empty()) return problem;
+  if (node.Scalar() == "true") out = true;
+  else if (node.Scalar() == "false") out = false;
+  else return "is not a boolean";
+  return "";
 }
 }  // namespace
 
 double ConfigNode::number(const std::string& key, const NumberRule& rule) const {
   double parsed = 0.0;
-  if (!convertScalar(value(key), parsed)) fail(key, "is not a number; expected " + rule.describe());
+  const std::string problem = parseNumber(value(key), parsed);
+  if (!problem.empty()) fail(key, problem + "; expected " + rule.describe());
   if (!rule.accepts(parsed)) fail(key, "is out of range; expected " + rule.describe());
   resolved_[key] = resolvedNumber(parsed);
   return parsed;
@@ -205,7 +319,8 @@ std::optional<double> ConfigNode::optionalNumber(const std::string& key, const N
 long long ConfigNode::integer(const std::string& key, long long min, long long max) const {
   long long parsed = 0;
   const std::string expected = "expected an integer in " + std::to_string(min) + " … " + std::to_string(max);
-  if (!convertScalar(value(key), parsed)) fail(key, "is not an integer; " + expected);
+  const std::string problem = parseInteger(value(key), parsed);
+  if (!problem.empty()) fail(key, problem + "; " + expected);
   if (parsed < min || parsed > max) fail(key, "is out of range; " + expected);
   resolved_[key] = parsed;
   return parsed;
@@ -220,7 +335,8 @@ long long ConfigNode::integer(const std::string& key, long long fallback, long l
 
 bool ConfigNode::boolean(const std::string& key) const {
   bool parsed = false;
-  if (!convertScalar(value(key), parsed)) fail(key, "is not a boolean; expected true or false");
+  const std::string problem = parseBoolean(value(key), parsed);
+  if (!problem.empty()) fail(key, problem + "; expected true or false");
   resolved_[key] = parsed;
   return parsed;
 }
@@ -301,9 +417,11 @@ std::vector<double> ConfigNode::numberList(const std::string& key, const NumberR
   YAML::Node resolved(YAML::NodeType::Sequence);
   for (std::size_t i = 0; i < found.size(); ++i) {
     double parsed = 0.0;
-    if (!convertScalar(found[i], parsed) || !rule.accepts(parsed))
+    std::string problem = parseNumber(found[i], parsed);
+    if (problem.empty() && !rule.accepts(parsed)) problem = "is out of range";
+    if (!problem.empty())
       throw ConfigError(markText(document_->file, found[i].Mark()) + ": " + pathOf(key) + "[" + std::to_string(i) +
-                        "] = " + oneLine(found[i]) + ": expected " + rule.describe());
+                        "] = " + oneLine(found[i]) + ": " + problem + "; expected " + rule.describe());
     values.push_back(parsed);
     resolved.push_back(resolvedNumber(parsed));
   }
@@ -320,9 +438,9 @@ std::vector<std::vector<double>> ConfigNode::numberLists(const std::string& key,
   YAML::Node resolved(YAML::NodeType::Sequence);
   for (std::size_t i = 0; i < found.size(); ++i) {
     const YAML::Node item = found[i];
-    auto bad = [&](const YAML::Node& at, const std::string& index) {
+    auto bad = [&](const YAML::Node& at, const std::string& index, const std::string& problem = "") {
       throw ConfigError(markText(document_->file, at.Mark()) + ": " + pathOf(key) + index + " = " + oneLine(at) +
-                        ": expected " + expected);
+                        ": " + (problem.empty() ? "" : problem + "; ") + "expected " + expected);
     };
     if (!item.IsSequence() || item.size() != width) bad(item, "[" + std::to_string(i) + "]");
     std::vector<double> row;
@@ -330,8 +448,9 @@ std::vector<std::vector<double>> ConfigNode::numberLists(const std::string& key,
     resolved_row.SetStyle(YAML::EmitterStyle::Flow);
     for (std::size_t j = 0; j < width; ++j) {
       double parsed = 0.0;
-      if (!convertScalar(item[j], parsed) || !rule.accepts(parsed))
-        bad(item[j], "[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+      std::string problem = parseNumber(item[j], parsed);
+      if (problem.empty() && !rule.accepts(parsed)) problem = "is out of range";
+      if (!problem.empty()) bad(item[j], "[" + std::to_string(i) + "][" + std::to_string(j) + "]", problem);
       row.push_back(parsed);
       resolved_row.push_back(resolvedNumber(parsed));
     }

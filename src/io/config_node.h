@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -36,10 +37,17 @@ struct NumberRule {
 
 class ConfigNode {
  public:
-  /// Parses `path`; a missing file or a YAML syntax error is a ConfigError.
+  /// Parses `path`; a missing file, a path that is not a regular file, a file over
+  /// kMaxFileBytes, a YAML syntax error, a second document or a duplicate key is a ConfigError.
   static ConfigNode loadFile(const std::string& path);
   /// Parses YAML text (for tests); `name` stands in for the file name in messages.
   static ConfigNode loadText(const std::string& text, const std::string& name);
+  /// Reads a whole input file (`kind` names it in messages, e.g. "config file", "URDF file"),
+  /// refusing before reading anything that is missing, a dangling link, a directory, a FIFO or
+  /// device, larger than `max_bytes`, or whose path the system cannot resolve. Throws ConfigError.
+  static std::string readInputFile(const std::string& path, const std::string& kind, std::uintmax_t max_bytes);
+  /// The largest config file accepted (YAML parsing of hostile input is not bounded otherwise).
+  static constexpr std::uintmax_t kMaxFileBytes = 4u * 1024u * 1024u;
 
   // Required values: a missing key is an error.
   double number(const std::string& key, const NumberRule& rule) const;

@@ -3,6 +3,9 @@
 // what was expected.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -241,6 +244,126 @@ TEST(ScenarioLoader, ResolvedConfigWithDrivesReloadsToItself) {
   const Scenario again = loadScenarioText(first.resolved_config, kComparison);
   EXPECT_EQ(again.resolved_config, first.resolved_config);
   EXPECT_NE(first.resolved_config.find("frequency_reference: mean"), std::string::npos);
+}
+
+// Strict reading: what YAML (or yaml-cpp) would accept silently is an error here.
+TEST(StrictReading, DuplicateKeysAtAnyLevelNameBothLines) {
+  const std::string text = readFile(kCase1);
+  std::string message = errorOf(replaced(text, "model: single_wheelset\n", "model: single_wheelset\nmodel: locomotive\n"));
+  EXPECT_NE(message.find("bad.yaml:7:1: duplicate key 'model' (first given at line 6, again at line 7)"), std::string::npos)
+      << message;
+  message = errorOf(replaced(text, "  step_s: 0.001", "  step_s: 0.001\n  step_s: 0.002"));
+  EXPECT_NE(message.find("duplicate key 'simulation.step_s' (first given at line 10, again at line 11)"), std::string::npos)
+      << message;
+  message = errorOf(replaced(text, "{time_s: 0.0, notch: 0}", "{time_s: 0.0, notch: 0, notch: 1}"));
+  EXPECT_NE(message.find("duplicate key 'power_plant.notch_schedule[0].notch'"), std::string::npos) << message;
+}
+
+TEST(StrictReading, OneDocumentPerFile) {
+  std::string message = errorOf(readFile(kCase1) + "---\nmodel: locomotive\n");
+  EXPECT_NE(message.find("a second YAML document (after a '---' or '...' line); expected one document per file"),
+            std::string::npos) << message;
+  message = errorOf(readFile(kCase1) + "...\nmodel: locomotive\n");
+  EXPECT_NE(message.find("a second YAML document"), std::string::npos) << message;
+}
+
+TEST(StrictReading, DeeplyNestedYamlIsAnErrorNotACrash) {
+  const std::string message = errorOf("model: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  EXPECT_NE(message.find("bad.yaml:1:"), std::string::npos) << message;
+  EXPECT_NE(message.find(": not valid YAML: nested too deep for the reader; expected a config a few levels deep"),
+            std::string::npos) << message;
+}
+
+TEST(StrictReading, BooleansAreTrueOrFalseOnly) {
+  for (const std::string word : {"yes", "on", "True", "TRUE", "y", "off", "no"}) {
+    const std::string message = errorOf(replaced(readFile(kCase1), "enabled: true", "enabled: " + word));
+    EXPECT_NE(message.find(" = '" + word + "': is not a boolean; expected true or false"), std::string::npos) << message;
+  }
+  const std::string quoted = errorOf(replaced(readFile(kCase1), "enabled: true", "enabled: 'true'"));
+  EXPECT_NE(quoted.find("= 'true': is quoted text, not a boolean (remove the quotes); expected true or false"),
+            std::string::npos) << quoted;
+}
+
+TEST(StrictReading, IntegersAreDecimal) {
+  std::string message = errorOf(replaced(readFile(kCase1), "wagons: 30", "wagons: 010"));
+  EXPECT_NE(message.find("train.wagons = '010': has a leading zero (octal-looking); write decimal integers without it; "
+                         "expected an integer in 0 … 500"), std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "wagons: 30", "wagons: 0x10"));
+  EXPECT_NE(message.find("train.wagons = '0x10': is not a decimal integer (hexadecimal, octal and binary are not accepted)"),
+            std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "wagons: 30", "wagons: 0o10"));
+  EXPECT_NE(message.find("train.wagons = '0o10': is not a decimal integer"), std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "wagons: 30", "wagons: 99999999999999999999"));
+  EXPECT_NE(message.find("train.wagons = '99999999999999999999': is out of range"), std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "mass_kg: 134000", "mass_kg: 0134000"));
+  EXPECT_NE(message.find("locomotive.mass_kg = '0134000': has a leading zero"), std::string::npos) << message;
+}
+
+TEST(StrictReading, QuotedOrTaggedScalarsAreNotNumbers) {
+  std::string message = errorOf(replaced(readFile(kCase1), "kp_Nm: 1.5e6", "kp_Nm: \"1.5e6\""));
+  EXPECT_NE(message.find("control.kp_Nm = '1.5e6': is quoted text, not a number (remove the quotes); expected a finite"),
+            std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "kp_Nm: 1.5e6", "kp_Nm: '1.5e6'"));
+  EXPECT_NE(message.find("control.kp_Nm = '1.5e6': is quoted text, not a number"), std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "kp_Nm: 1.5e6", "kp_Nm: !!str 1.5e6"));
+  EXPECT_NE(message.find("control.kp_Nm = '1.5e6': is tagged 'tag:yaml.org,2002:str', not a number (remove the tag)"),
+            std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "wagons: 30", "wagons: \"30\""));
+  EXPECT_NE(message.find("train.wagons = '30': is quoted text, not an integer"), std::string::npos) << message;
+  message = errorOf(replaced(readFile(kCase1), "{time_s: 2.0, notch: 8}", "{time_s: '2.0', notch: 8}"));
+  EXPECT_NE(message.find("time_s = '2.0': is quoted text, not a number"), std::string::npos) << message;
+}
+
+TEST(StrictReading, DriveFilesAreReadAsStrictly) {
+  const auto dir = std::filesystem::temp_directory_path() / "locosim_strict_drive";
+  std::filesystem::create_directories(dir);
+  const std::string drive = readFile(std::string(LOCOSIM_SOURCE_DIR) + "/models/ac_induction_drive.yaml");
+  const std::string config = replaced(readFile(kComparison), "file: ../models/ac_induction_drive.yaml",
+                                      "file: " + (dir / "drive.yaml").string());
+  auto errorWithDrive = [&](const std::string& text) {
+    std::ofstream((dir / "drive.yaml").string()) << text;
+    return comparisonErrorOf(config);
+  };
+  EXPECT_EQ(errorWithDrive(drive), "");
+  std::string message = errorWithDrive(replaced(drive, "pole_pairs: 2 ", "pole_pairs: 2\npole_pairs: 3 "));
+  EXPECT_NE(message.find("drive.yaml:9:1: duplicate key 'pole_pairs' (first given at line 8, again at line 9)"),
+            std::string::npos) << message;
+  message = errorWithDrive(replaced(drive, "pole_pairs: 2 ", "pole_pairs: 02 "));
+  EXPECT_NE(message.find("pole_pairs = '02': has a leading zero"), std::string::npos) << message;
+}
+
+/// The ConfigError message for loading the file `path`, or "" if it loads.
+std::string fileErrorOf(const std::string& path) {
+  try {
+    loadScenario(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StrictReading, FilesThatAreNotConfigsAreRefusedBeforeParsing) {
+  const auto dir = std::filesystem::temp_directory_path() / "locosim_strict_files";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "a_directory.yaml");
+  EXPECT_EQ(fileErrorOf((dir / "a_directory.yaml").string()),
+            (dir / "a_directory.yaml").string() + ": is a directory; expected a config file");
+  std::filesystem::create_symlink(dir / "gone.yaml", dir / "dangling.yaml");
+  EXPECT_EQ(fileErrorOf((dir / "dangling.yaml").string()),
+            (dir / "dangling.yaml").string() + ": is a symbolic link to a missing file; expected a config file");
+  ASSERT_EQ(mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+  EXPECT_EQ(fileErrorOf((dir / "fifo.yaml").string()),
+            (dir / "fifo.yaml").string() + ": is a FIFO (named pipe); expected a regular config file");
+  EXPECT_EQ(fileErrorOf("/dev/zero"), "/dev/zero: is a character device; expected a regular config file");
+  {
+    std::ofstream big((dir / "big.yaml").string());
+    big << readFile(kCase1) << "# " << std::string(5u * 1024u * 1024u, 'x') << "\n";
+  }
+  const std::string big = fileErrorOf((dir / "big.yaml").string());
+  EXPECT_NE(big.find("big.yaml: is 52"), std::string::npos) << big;
+  EXPECT_NE(big.find(" bytes; a config file may be at most 4194304 bytes"), std::string::npos) << big;
+  const std::string long_name = (dir / (std::string(300, 'n') + ".yaml")).string();
+  EXPECT_EQ(fileErrorOf(long_name), long_name + ": cannot open the config file: File name too long");
 }
 
 }  // namespace
