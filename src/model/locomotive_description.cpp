@@ -1,10 +1,13 @@
 // locosim — reading and validating the locomotive description (see locomotive_description.h).
 #include "model/locomotive_description.h"
 
+#include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -18,35 +21,178 @@
 namespace locosim {
 namespace {
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+/// "1.5e+06"-style short number text for messages.
+std::string num(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
 }
 
-/// True if the symmetric 3×3 matrix is positive definite (leading principal minors > 0).
-bool positiveDefinite(const std::array<double, 6>& I) {
+/// Principal moments (eigenvalues, ascending) of the symmetric inertia matrix.
+std::array<double, 3> principalMoments(const std::array<double, 6>& I) {
   const double xx = I[0], yy = I[1], zz = I[2], xy = I[3], xz = I[4], yz = I[5];
-  const double m1 = xx, m2 = xx * yy - xy * xy;
-  const double m3 = xx * (yy * zz - yz * yz) - xy * (xy * zz - yz * xz) + xz * (xy * yz - yy * xz);
-  return m1 > 0.0 && m2 > 0.0 && m3 > 0.0;
+  const double p1 = xy * xy + xz * xz + yz * yz;
+  std::array<double, 3> e{};
+  if (p1 == 0.0) {
+    e = {xx, yy, zz};
+  } else {
+    const double q = (xx + yy + zz) / 3.0;
+    const double p2 = (xx - q) * (xx - q) + (yy - q) * (yy - q) + (zz - q) * (zz - q) + 2.0 * p1;
+    const double p = std::sqrt(p2 / 6.0);
+    const double bxx = (xx - q) / p, byy = (yy - q) / p, bzz = (zz - q) / p, bxy = xy / p, bxz = xz / p, byz = yz / p;
+    const double det = bxx * (byy * bzz - byz * byz) - bxy * (bxy * bzz - byz * bxz) + bxz * (bxy * byz - byy * bxz);
+    const double r = std::clamp(det / 2.0, -1.0, 1.0);
+    const double phi = std::acos(r) / 3.0;
+    const double e1 = q + 2.0 * p * std::cos(phi);
+    const double e3 = q + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+    e = {e1, 3.0 * q - e1 - e3, e3};
+  }
+  std::sort(e.begin(), e.end());
+  return e;
 }
+
+/// "" if the inertia is physical; otherwise what is wrong with it. A rigid body's inertia is
+/// positive definite and its principal moments satisfy the triangle inequality (each at most
+/// the sum of the other two), whatever the off-diagonal terms.
+std::string inertiaProblem(const std::array<double, 6>& I) {
+  for (double v : I)
+    if (!std::isfinite(v)) return "has a value that is not a finite number";
+  const std::array<double, 3> e = principalMoments(I);
+  const std::string moments = "principal moments " + num(e[0]) + ", " + num(e[1]) + ", " + num(e[2]);
+  if (!(e[0] > 0.0)) return "is not positive definite (" + moments + "); expected all principal moments > 0";
+  const double tolerance = 1e-9 * (e[0] + e[1] + e[2]);
+  if (e[2] > e[0] + e[1] + tolerance)
+    return "violates the triangle inequality (" + moments + ": " + num(e[2]) + " > " + num(e[0]) + " + " + num(e[1]) +
+           "); expected each principal moment at most the sum of the other two";
+  return "";
+}
+
+std::string inertiaText(const urdf::Inertial& in) {
+  return "(ixx " + num(in.ixx) + ", iyy " + num(in.iyy) + ", izz " + num(in.izz) + ", ixy " + num(in.ixy) + ", ixz " +
+         num(in.ixz) + ", iyz " + num(in.iyz) + ")";
+}
+
+/// Deepest element nesting the URDF may have (the locomotive needs 4; TinyXML and urdfdom
+/// recurse per level, so a hostile file nested 100 000 deep would overflow the stack).
+constexpr int kMaxXmlDepth = 64;
+constexpr std::uintmax_t kMaxUrdfBytes = 4u * 1024u * 1024u;
+
+/// A cheap scan of the element nesting, before any recursive parser sees the text.
+void rejectDeepNesting(const std::string& text, const std::string& path) {
+  int depth = 0, line = 1;
+  const std::size_t n = text.size();
+  auto skipTo = [&](std::size_t from, const char* end) {
+    const std::size_t at = text.find(end, from);
+    const std::size_t stop = at == std::string::npos ? n : at + std::strlen(end);
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(from),
+                                        text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    return stop;
+  };
+  for (std::size_t i = 0; i < n;) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (c != '<') {
+      ++i;
+      continue;
+    }
+    if (text.compare(i, 4, "<!--") == 0) { i = skipTo(i, "-->"); continue; }
+    if (text.compare(i, 9, "<![CDATA[") == 0) { i = skipTo(i, "]]>"); continue; }
+    if (text.compare(i, 2, "<?") == 0) { i = skipTo(i, "?>"); continue; }
+    if (text.compare(i, 2, "<!") == 0) { i = skipTo(i, ">"); continue; }
+    const bool closing = i + 1 < n && text[i + 1] == '/';
+    // Find the end of the tag, outside quoted attribute values.
+    std::size_t j = i + 1;
+    char quote = 0;
+    for (; j < n; ++j) {
+      if (text[j] == '\n') ++line;
+      if (quote) {
+        if (text[j] == quote) quote = 0;
+      } else if (text[j] == '"' || text[j] == '\'') {
+        quote = text[j];
+      } else if (text[j] == '>') {
+        break;
+      }
+    }
+    const bool self_closing = j < n && j > i + 1 && text[j - 1] == '/';
+    if (closing) --depth;
+    else if (!self_closing && ++depth > kMaxXmlDepth)
+      throw ConfigError(path + ":" + std::to_string(line) + ": XML elements nested more than " +
+                        std::to_string(kMaxXmlDepth) + " deep; expected a URDF (robot > link > inertial > origin)");
+    i = j + 1;
+  }
+}
+
+/// Collects urdfdom's console messages instead of letting them reach the terminal.
+class CapturedConsole : public console_bridge::OutputHandler {
+ public:
+  CapturedConsole() { console_bridge::useOutputHandler(this); }
+  ~CapturedConsole() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturedConsole(const CapturedConsole&) = delete;
+  CapturedConsole& operator=(const CapturedConsole&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    std::string one = text;
+    std::replace(one.begin(), one.end(), '\n', ' ');
+    while (!one.empty() && one.back() == ' ') one.pop_back();
+    messages += (messages.empty() ? "" : "; ") + one;
+  }
+  std::string messages;
+};
 
 struct UrdfBodies {
   std::map<std::string, RigidBodyData> bodies;  // by link name, origins in the root frame
   std::map<std::string, std::string> parent;    // link → parent link
+  std::map<std::string, std::string> joint;     // link → name of its parent joint
+  std::map<std::string, std::vector<double>> collision_radii;  // link → radius of each <collision> cylinder
+  std::map<std::string, int> collision_others;  // link → number of <collision> elements that are not cylinders
   std::string root;
+  std::string text;
 };
 
+std::string jointTypeName(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "unknown";
+  }
+}
+
 UrdfBodies readUrdf(const std::string& urdf_path) {
-  if (!std::filesystem::exists(urdf_path)) throw ConfigError(urdf_path + ": no such URDF file");
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
-  if (!model) throw ConfigError(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
   UrdfBodies out;
+  out.text = ConfigNode::readInputFile(urdf_path, "URDF file", kMaxUrdfBytes);
+  rejectDeepNesting(out.text, urdf_path);
+  {
+    TiXmlDocument xml;
+    xml.Parse(out.text.c_str());
+    if (xml.Error())
+      throw ConfigError(urdf_path + ":" + std::to_string(xml.ErrorRow()) + ":" + std::to_string(xml.ErrorCol()) +
+                        ": not well-formed XML: " + xml.ErrorDesc());
+  }
+  urdf::ModelInterfaceSharedPtr model;
+  std::string urdfdom_says;
+  {
+    CapturedConsole console;
+    try {
+      model = urdf::parseURDF(out.text);
+    } catch (const std::exception& e) {
+      console.messages += (console.messages.empty() ? "" : "; ") + std::string(e.what());
+      model.reset();
+    }
+    urdfdom_says = console.messages;
+  }
+  if (!model || !model->getRoot())
+    throw ConfigError(urdf_path + ": not a valid URDF" + (urdfdom_says.empty() ? "" : ": " + urdfdom_says));
   out.root = model->getRoot()->name;
   std::vector<urdf::LinkSharedPtr> links;
   model->getLinks(links);
+  if (links.size() > 64)
+    throw ConfigError(urdf_path + ": has " + std::to_string(links.size()) +
+                      " links; expected the 9 of a Co-Co locomotive (carbody, 2 bogies, 6 wheelsets)");
   for (const auto& link : links) {
     RigidBodyData body;
     body.link = link->name;
@@ -59,19 +205,37 @@ UrdfBodies readUrdf(const std::string& urdf_path) {
       throw ConfigError(where + ": inertial origin rpy must be 0 0 0 (give the inertia in the link axes)");
     body.mass_kg = in.mass;
     if (!(std::isfinite(in.mass) && in.mass > 0.0))
-      throw ConfigError(where + ": mass = " + std::to_string(in.mass) + "; expected a mass > 0 [kg]");
+      throw ConfigError(where + ": mass = " + num(in.mass) + "; expected a mass > 0 [kg]");
     body.centre_of_mass = {in.origin.position.x, in.origin.position.y, in.origin.position.z};
     body.inertia = {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz};
-    if (!positiveDefinite(body.inertia))
-      throw ConfigError(where + ": inertia (ixx " + std::to_string(in.ixx) + ", iyy " + std::to_string(in.iyy) +
-                        ", izz " + std::to_string(in.izz) + ") is not positive definite");
+    const std::string problem = inertiaProblem(body.inertia);
+    if (!problem.empty()) throw ConfigError(where + ": inertia " + inertiaText(in) + " " + problem + " [kg*m^2]");
     out.bodies[link->name] = body;
+    for (const auto& collision : link->collision_array) {
+      if (collision && collision->geometry && collision->geometry->type == urdf::Geometry::CYLINDER)
+        out.collision_radii[link->name].push_back(static_cast<const urdf::Cylinder&>(*collision->geometry).radius);
+      else
+        ++out.collision_others[link->name];
+    }
     if (link->parent_joint) {
       const urdf::Joint& joint = *link->parent_joint;
+      const std::string at = urdf_path + ": joint '" + joint.name + "' (parent of link '" + link->name + "')";
+      if (joint.type != urdf::Joint::PLANAR)
+        throw ConfigError(at + ": type '" + jointTypeName(joint.type) +
+                          "'; expected type 'planar' (locosim moves every body in the x-z plane)");
+      const urdf::Vector3& axis = joint.axis;
+      const std::string axis_text = num(axis.x) + " " + num(axis.y) + " " + num(axis.z);
+      if (!(std::isfinite(axis.x) && std::isfinite(axis.y) && std::isfinite(axis.z)) ||
+          axis.x * axis.x + axis.y * axis.y + axis.z * axis.z < 1e-24)
+        throw ConfigError(at + ": axis = " + axis_text + " is zero; expected <axis xyz=\"0 1 0\"/> (the plane's normal y)");
+      if (std::fabs(axis.x) > 1e-9 || std::fabs(axis.z) > 1e-9 || std::fabs(axis.y - 1.0) > 1e-9)
+        throw ConfigError(at + ": axis = " + axis_text +
+                          "; expected <axis xyz=\"0 1 0\"/> (the plane's normal y; a missing <axis> means 1 0 0)");
       joint.parent_to_joint_origin_transform.rotation.getRPY(roll, pitch, yaw);
       if (std::fabs(roll) + std::fabs(pitch) + std::fabs(yaw) > 1e-12)
         throw ConfigError(urdf_path + ": joint '" + joint.name + "': origin rpy must be 0 0 0 (frames stay parallel)");
       out.parent[link->name] = joint.parent_link_name;
+      out.joint[link->name] = joint.name;
       const auto& p = joint.parent_to_joint_origin_transform.position;
       out.bodies[link->name].origin = {p.x, p.y, p.z};  // relative for now
     }
@@ -94,6 +258,35 @@ UrdfBodies readUrdf(const std::string& urdf_path) {
   for (auto& [name, body] : out.bodies) (void)place(name);
   for (auto& [name, body] : out.bodies) body.origin = absolute[name];
   return out;
+}
+
+/// Wheelsets (sorted by decreasing x) stand on the rail, are apart, and their collision
+/// cylinders are the wheels of wheels.radius_m.
+void checkWheelsets(UrdfBodies& urdf, const std::string& urdf_path, const ConfigNode& wheels,
+                    const std::vector<std::string>& wheelset_links, double radius) {
+  constexpr double kRestTolerance_m = 0.005, kRadiusTolerance_m = 1e-4;
+  for (const std::string& link : wheelset_links) {
+    const RigidBodyData& w = urdf.bodies[link];
+    const std::string joint = urdf.joint.count(link) ? " (joint '" + urdf.joint[link] + "')" : "";
+    if (std::fabs(w.origin.z - radius) > kRestTolerance_m)
+      throw ConfigError(urdf_path + ": link '" + link + "'" + joint + ": axle centre at z = " + num(w.origin.z) +
+                        " m above the rail; expected the wheel radius " + num(radius) + " m (" + wheels.pathOf("radius_m") +
+                        ") within 5 mm, the wheel standing on the rail");
+    for (double r : urdf.collision_radii[link])
+      if (std::fabs(r - radius) > kRadiusTolerance_m)
+        throw ConfigError(urdf_path + ": link '" + link + "': <collision> cylinder radius = " + num(r) + " m; expected " +
+                          num(radius) + " m, the wheel radius of " + wheels.pathOf("radius_m") + " in " + wheels.fileName());
+    if (urdf.collision_others[link] > 0)
+      throw ConfigError(urdf_path + ": link '" + link + "': a <collision> that is not a <cylinder>; expected the wheels "
+                        "as a cylinder of radius " + num(radius) + " m");
+  }
+  for (std::size_t i = 1; i < wheelset_links.size(); ++i) {
+    const double xa = urdf.bodies[wheelset_links[i - 1]].origin.x, xb = urdf.bodies[wheelset_links[i]].origin.x;
+    if (xa - xb < 2.0 * radius)
+      throw ConfigError(urdf_path + ": links '" + wheelset_links[i - 1] + "' (x = " + num(xa) + " m) and '" +
+                        wheelset_links[i] + "' (x = " + num(xb) + " m) are " + num(xa - xb) +
+                        " m apart; expected wheelsets at least a wheel diameter (" + num(2.0 * radius) + " m) apart");
+  }
 }
 
 Point3 plus(const Point3& a, double dx, double dy, double dz) { return {a.x + dx, a.y + dy, a.z + dz}; }
@@ -165,6 +358,7 @@ LocomotiveDescription LocomotiveDescription::load(const std::string& path) {
   for (const auto& [w, b] : bogie_of) wheelset_links.push_back(w);
   std::sort(wheelset_links.begin(), wheelset_links.end(),
             [&](const std::string& a, const std::string& b) { return urdf.bodies[a].origin.x > urdf.bodies[b].origin.x; });
+  checkWheelsets(urdf, urdf_path, wheels, wheelset_links, d.wheel_radius_m_);
   for (int i = 0; i < kAxles; ++i) {
     const int bogie = bogie_of[wheelset_links[i]] == bogie_links[0] ? 0 : 1;
     if (bogie != i / 3)
@@ -199,7 +393,16 @@ LocomotiveDescription LocomotiveDescription::load(const std::string& path) {
   for (const std::string& b : secondary_bogies)
     if (std::find(bogie_links.begin(), bogie_links.end(), b) == bogie_links.end())
       secondary.fail("bogies", "names '" + b + "', which is not a bogie of primary_suspension.wheelsets");
+  for (std::size_t i = 0; i < secondary_bogies.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (secondary_bogies[i] == secondary_bogies[j])
+        secondary.fail("bogies", "names '" + secondary_bogies[i] + "' twice; expected each bogie once (" + bogie_links[0] +
+                                     ", " + bogie_links[1] + ")");
   if (secondary_bogies.size() != kBogies) secondary.fail("bogies", "must name both bogies");
+  if (!(zb2 < zc2))
+    secondary.fail("bogie_seat_z_m", "is not below carbody_seat_z_m = " + num(zc2) +
+                                         " m; expected the bogie seat below the carbody seat (the spring stands on the "
+                                         "bogie frame and carries the carbody above it)");
   for (int b = 0; b < kBogies; ++b) {
     const Point3 centre = d.bodies_[bogieBody(b)].origin;
     const int springs = static_cast<int>(spring_x.size()) * 2;
@@ -216,13 +419,17 @@ LocomotiveDescription LocomotiveDescription::load(const std::string& path) {
       }
   }
 
-  // Traction rods at their height, joining the carbody and each bogie along x.
+  // Traction rods at their height, joining the carbody and each bogie along x: one per bogie.
+  std::map<std::string, std::string> rod_of_bogie;  // bogie link → the rod's key path
   for (const ConfigNode& rod : root.list("traction_rods")) {
     const RigidBodyData& a = body(rod, "carbody");
     const RigidBodyData& b = body(rod, "bogie");
     if (a.link != carbody.link) rod.fail("carbody", "must be the carbody link '" + carbody.link + "'");
     const auto index = std::find(bogie_links.begin(), bogie_links.end(), b.link);
     if (index == bogie_links.end()) rod.fail("bogie", "is not a bogie of primary_suspension.wheelsets");
+    if (rod_of_bogie.count(b.link))
+      rod.fail("bogie", "already has a traction rod (" + rod_of_bogie[b.link] + "); expected one rod for each bogie");
+    rod_of_bogie[b.link] = rod.pathOf("");
     const double height = rod.number("height_m", NumberRule::between(0.0, 3.0, "m"));
     const double k = rod.number("stiffness_N_per_m", NumberRule::above(0.0, 1e10, "N/m"));
     const double c = rod.number("damping_Ns_per_m", NumberRule::between(0.0, 1e9, "N*s/m"));
@@ -230,6 +437,10 @@ LocomotiveDescription LocomotiveDescription::load(const std::string& path) {
     d.springs_.push_back({"traction rod " + b.link, kCarbody, bogieBody(static_cast<int>(index - bogie_links.begin())), at, at,
                           AxialSpringDamper::Axis::X, k, c, 0.0});
   }
+
+  for (const std::string& b : bogie_links)
+    if (!rod_of_bogie.count(b))
+      root.fail("traction_rods", "has no rod for bogie '" + b + "'; expected one rod for each bogie");
 
   // Primary suspension: two axleboxes per wheelset, vertical and longitudinal.
   const double k1 = primary.number("vertical_stiffness_N_per_m", NumberRule::above(0.0, 1e9, "N/m"));
@@ -272,8 +483,8 @@ LocomotiveDescription LocomotiveDescription::load(const std::string& path) {
   d.coupler_.damping_Ns_per_m = coupler.number("damping_Ns_per_m", NumberRule::between(0.0, 1e9, "N*s/m"));
 
   root.rejectUnknownKeys();
-  d.text_ = readText(path);
-  d.urdf_text_ = readText(urdf_path);
+  d.text_ = ConfigNode::readInputFile(path, "config file", ConfigNode::kMaxFileBytes);
+  d.urdf_text_ = urdf.text;
   return d;
 }
 

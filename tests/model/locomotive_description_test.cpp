@@ -94,5 +94,117 @@ TEST(LocomotiveDescription, MalformedModelsAreRejectedNamingTheElement) {
             std::string::npos);
 }
 
+/// EXPECTs that `message` contains `part`.
+void expectIn(const std::string& message, const std::string& part) {
+  EXPECT_NE(message.find(part), std::string::npos) << "expected '" << part << "' in: " << message;
+}
+
+TEST(LocomotiveDescription, JointsMustBePlanarWithTheNormalY) {
+  const std::string joint = "<joint name=\"bogie_front_to_wheelset_2\" type=\"planar\">";
+  expectIn(errorOfVariant("", "", joint, "<joint name=\"bogie_front_to_wheelset_2\" type=\"continuous\">"),
+           "joint 'bogie_front_to_wheelset_2' (parent of link 'wheelset_2'): type 'continuous'; expected type 'planar'");
+  expectIn(errorOfVariant("", "", joint, "<joint name=\"bogie_front_to_wheelset_2\" type=\"fixed\">"),
+           "joint 'bogie_front_to_wheelset_2' (parent of link 'wheelset_2'): type 'fixed'; expected type 'planar'");
+  const std::string axis = "<axis xyz=\"0 1 0\"/>";
+  expectIn(errorOfVariant("", "", axis, "<axis xyz=\"0 0 0\"/>"),
+           "joint 'carbody_to_bogie_front' (parent of link 'bogie_front'): axis = 0 0 0 is zero; expected <axis xyz=\"0 1 0\"/>");
+  expectIn(errorOfVariant("", "", axis, "<axis xyz=\"1 0 0\"/>"),
+           "joint 'carbody_to_bogie_front' (parent of link 'bogie_front'): axis = 1 0 0; expected <axis xyz=\"0 1 0\"/>");
+  expectIn(errorOfVariant("", "", axis, "<axis xyz=\"0 -1 0\"/>"), "axis = 0 -1 0; expected <axis xyz=\"0 1 0\"/>");
+  expectIn(errorOfVariant("", "", axis, ""), "axis = 1 0 0; expected <axis xyz=\"0 1 0\"/> (the plane's normal y; a missing <axis> means 1 0 0)");
+}
+
+TEST(LocomotiveDescription, WheelsMustStandOnTheRail) {
+  const std::string origin = "<origin xyz=\"0.0 0 0.5335\" rpy=\"0 0 0\"/>";  // wheelset_2
+  expectIn(errorOfVariant("", "", origin, "<origin xyz=\"0.0 0 0.55\" rpy=\"0 0 0\"/>"),
+           "link 'wheelset_2' (joint 'bogie_front_to_wheelset_2'): axle centre at z = 0.55 m above the rail; expected the "
+           "wheel radius 0.5335 m (wheels.radius_m) within 5 mm, the wheel standing on the rail");
+  EXPECT_EQ(errorOfVariant("", "", origin, "<origin xyz=\"0.0 0 0.537\" rpy=\"0 0 0\"/>"), "");  // 3.5 mm: accepted
+  expectIn(errorOfVariant("  radius_m: 0.5335", "  radius_m: 0.5"), "axle centre at z = 0.5335 m above the rail; expected "
+                                                                     "the wheel radius 0.5 m");
+}
+
+TEST(LocomotiveDescription, WheelsetsMustBeApart) {
+  expectIn(errorOfVariant("", "", "<origin xyz=\"0.0 0 0.5335\" rpy=\"0 0 0\"/>", "<origin xyz=\"1.9 0 0.5335\" rpy=\"0 0 0\"/>"),
+           "m) are 0 m apart; expected wheelsets at least a wheel diameter (1.067 m) apart");
+  expectIn(errorOfVariant("", "", "<origin xyz=\"0.0 0 0.5335\" rpy=\"0 0 0\"/>", "<origin xyz=\"1.0 0 0.5335\" rpy=\"0 0 0\"/>"),
+           "links 'wheelset_1' (x = 8.65 m) and 'wheelset_2' (x = 7.75 m) are 0.9 m apart; expected wheelsets at least a "
+           "wheel diameter (1.067 m) apart");
+}
+
+TEST(LocomotiveDescription, EachBogieOnceInTheSecondaryAndOneTractionRodEach) {
+  expectIn(errorOfVariant("  bogies: [bogie_front, bogie_rear]", "  bogies: [bogie_front, bogie_front]"),
+           "secondary_suspension.bogies = [bogie_front, bogie_front]: names 'bogie_front' twice; expected each bogie once "
+           "(bogie_front, bogie_rear)");
+  expectIn(errorOfVariant("  - {carbody: carbody, bogie: bogie_rear,", "  - {carbody: carbody, bogie: bogie_front,"),
+           "traction_rods[1].bogie = 'bogie_front': already has a traction rod (traction_rods[0]); expected one rod for each bogie");
+  expectIn(errorOfVariant("  - {carbody: carbody, bogie: bogie_rear, height_m: 0.5, stiffness_N_per_m: 2.0e7, damping_Ns_per_m: 1.0e5}\n", ""),
+           "has no rod for bogie 'bogie_rear'; expected one rod for each bogie");
+}
+
+TEST(LocomotiveDescription, SecondarySeatsInPhysicalOrder) {
+  expectIn(errorOfVariant("  carbody_seat_z_m: 1.2 ", "  carbody_seat_z_m: 0.8 "),
+           "secondary_suspension.bogie_seat_z_m = '0.9': is not below carbody_seat_z_m = 0.8 m; expected the bogie seat "
+           "below the carbody seat");
+  expectIn(errorOfVariant("  bogie_seat_z_m: 0.9 ", "  bogie_seat_z_m: 1.2 "), "bogie_seat_z_m = '1.2': is not below");
+}
+
+TEST(LocomotiveDescription, CollisionRadiusIsTheWheelRadius) {
+  expectIn(errorOfVariant("", "", "<cylinder radius=\"0.5335\"", "<cylinder radius=\"0.5\""),
+           "link 'wheelset_1': <collision> cylinder radius = 0.5 m; expected 0.5335 m, the wheel radius of wheels.radius_m in");
+  expectIn(errorOfVariant("", "", "<geometry><cylinder radius=\"0.5335\" length=\"1.5\"/></geometry>",
+                          "<geometry><box size=\"1 1 1\"/></geometry>"),
+           "link 'wheelset_1': a <collision> that is not a <cylinder>; expected the wheels as a cylinder of radius 0.5335 m");
+}
+
+TEST(LocomotiveDescription, InertiaChecksIncludeTheOffDiagonalTerms) {
+  // Off-diagonal ixy larger than the diagonal allows: not positive definite.
+  expectIn(errorOfVariant("", "", "ixx=\"1.14e5\" ixy=\"0\"", "ixx=\"1.14e5\" ixy=\"1.0e6\""),
+           "link 'carbody': inertia (ixx 114000, iyy 3e+06, izz 3e+06, ixy 1e+06, ixz 0, iyz 0) is not positive definite "
+           "(principal moments -198634, 3e+06, 3.31263e+06); expected all principal moments > 0 [kg*m^2]");
+  // Diagonal alone is fine, but the principal moments break the triangle inequality.
+  expectIn(errorOfVariant("", "", "<inertia ixx=\"1500\" ixy=\"0\"", "<inertia ixx=\"1500\" ixy=\"1200\""),
+           "link 'wheelset_1': inertia (ixx 1500, iyy 1351, izz 1500, ixy 1200, ixz 0, iyz 0) violates the triangle inequality");
+  expectIn(errorOfVariant("", "", "iyy=\"1351\" iyz=\"0\" izz=\"1500\"", "iyy=\"1351\" iyz=\"0\" izz=\"5000\""),
+           "link 'wheelset_1': inertia (ixx 1500, iyy 1351, izz 5000, ixy 0, ixz 0, iyz 0) violates the triangle inequality "
+           "(principal moments 1351, 1500, 5000: 5000 > 1351 + 1500); expected each principal moment at most the sum of the other two");
+}
+
+TEST(LocomotiveDescription, UrdfFilesThatCannotBeReadAreNamed) {
+  expectIn(errorOfVariant("urdf: coco_locomotive.urdf", "urdf: ."), "locosim_model_variant/.: is a directory; expected a URDF file");
+  const std::string long_name = std::string(300, 'u') + ".urdf";
+  expectIn(errorOfVariant("urdf: coco_locomotive.urdf", "urdf: " + long_name),
+           long_name + ": cannot open the URDF file: File name too long");
+  // Malformed XML: the line of the error.
+  expectIn(errorOfVariant("", "", "    </inertial>\n  </link>\n  <!-- bogie front", "    </inertial>\n  <!-- bogie front"),
+           "coco_locomotive.urdf:");
+  expectIn(errorOfVariant("", "", "    </inertial>\n  </link>\n  <!-- bogie front", "    </inertial>\n  <!-- bogie front"),
+           ": not well-formed XML: ");
+  expectIn(errorOfVariant("", "", "<robot name=\"coco_heavy_haul_locomotive\">", "<robot name=\"coco_heavy_haul_locomotive\">\n<link name=\"x\"<"),
+           "coco_locomotive.urdf:15:");
+  // urdfdom's own complaint, without its console output.
+  expectIn(errorOfVariant("", "", "<parent link=\"bogie_front\"/>", "<parent link=\"bogie_middle\"/>"),
+           "coco_locomotive.urdf: not a valid URDF: ");
+}
+
+TEST(LocomotiveDescription, DeeplyNestedUrdfIsRefusedWithoutParsing) {
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<a>";
+  for (int i = 0; i < 100000; ++i) deep += "</a>";
+  expectIn(errorOfVariant("", "", "<robot name=\"coco_heavy_haul_locomotive\">", "<robot name=\"coco_heavy_haul_locomotive\">\n" + deep),
+           "coco_locomotive.urdf:15: XML elements nested more than 64 deep; expected a URDF");
+  std::string huge(5u * 1024u * 1024u, ' ');
+  expectIn(errorOfVariant("", "", "<robot name=\"coco_heavy_haul_locomotive\">", "<robot name=\"coco_heavy_haul_locomotive\">" + huge),
+           " bytes; a URDF file may be at most 4194304 bytes");
+}
+
+TEST(LocomotiveDescription, ModelYamlIsReadStrictly) {
+  expectIn(errorOfVariant("  radius_m: 0.5335", "  radius_m: 0.5335\n  radius_m: 0.55"),
+           "duplicate key 'wheels.radius_m' (first given at line 9, again at line 10)");
+  expectIn(errorOfVariant("  spring_x_m: [1.0, -1.0]", "  spring_x_m: [\"1.0\", -1.0]"),
+           "secondary_suspension.spring_x_m[0] = '1.0': is quoted text, not a number (remove the quotes)");
+  expectIn(errorOfVariant("  gear_ratio: 5.3125", "  gear_ratio: !!str 5.3125"), "motors.gear_ratio = '5.3125': is tagged");
+}
+
 }  // namespace
 }  // namespace locosim
