@@ -82,5 +82,81 @@ sed 's/^speed_kmh: 20.0 /speed_kmh: -3 /' "$source_dir/configs/fig64_adhesion_cu
 "$locosim" study "$work/bad_study.yaml" -o "$work/study" --no-plot >"$work/out" 2>&1; expect_code 2 $? "study bad value"
 expect_in "speed_kmh = '-3': is out of range" "$work/out" "study bad value"
 
+# Every error is exactly one line `locosim: error: …` with exit 2 (bad input), never an abort
+# or a library's console noise.
+expect_one_error() { # expected-code actual-code output-file needle what
+  expect_code "$1" "$2" "$5"
+  [ "$(wc -l <"$3")" = 1 ] || { fail "$5: expected exactly one line of output"; sed 's/^/    | /' "$3"; }
+  grep -q '^locosim: error: ' "$3" || fail "$5: the line does not start with 'locosim: error: '"
+  expect_in "$4" "$3" "$5"
+}
+long_name="$work/$(printf 'n%.0s' $(seq 300)).yaml"
+"$locosim" run "$long_name" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "cannot open the config file: File name too long" "300-character file name"
+mkdir -p "$work/dir.yaml"
+"$locosim" run "$work/dir.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "dir.yaml: is a directory; expected a config file" "directory as config"
+ln -s "$work/gone.yaml" "$work/dangling.yaml"
+"$locosim" run "$work/dangling.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "dangling.yaml: is a symbolic link to a missing file" "dangling symlink"
+"$locosim" run /dev/zero -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "/dev/zero: is a character device; expected a regular config file" "/dev/zero"
+mkfifo "$work/fifo.yaml"
+timeout 20 "$locosim" run "$work/fifo.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "fifo.yaml: is a FIFO (named pipe); expected a regular config file" "FIFO"
+{ cat "$source_dir/configs/case1_constant_speed.yaml"; head -c 5000000 /dev/zero | tr '\0' '#'; echo; } >"$work/big.yaml"
+"$locosim" run "$work/big.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "a config file may be at most 4194304 bytes" "config over 4 MiB"
+sed 's/^model: single_wheelset/model: single_wheelset\nmodel: locomotive/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/dup.yaml"
+"$locosim" run "$work/dup.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "duplicate key 'model' (first given at line 6, again at line 7)" "duplicate key"
+sed 's/enabled: true/enabled: yes/' "$source_dir/configs/case1_constant_speed.yaml" >"$work/yes.yaml"
+"$locosim" run "$work/yes.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "control.enabled = 'yes': is not a boolean; expected true or false" "boolean yes"
+
+# The locomotive model: a copy of the shipped files, broken one way at a time.
+model_case() { # what needle sed-expression-on-urdf [sed-expression-on-yaml]
+  rm -rf "$work/m"; mkdir -p "$work/m"
+  sed "$3" "$source_dir/models/coco_locomotive.urdf" >"$work/m/coco_locomotive.urdf"
+  sed "${4:-}" "$source_dir/models/coco_locomotive.yaml" >"$work/m/coco_locomotive.yaml"
+  sed -e "s|file: ../models/coco_locomotive.yaml|file: $work/m/coco_locomotive.yaml|" \
+    -e "s|file: ../models/ac_induction_drive.yaml|file: $source_dir/models/ac_induction_drive.yaml|" \
+    "$source_dir/configs/case1_locomotive.yaml" >"$work/m/config.yaml"
+  "$locosim" run "$work/m/config.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+  expect_one_error 2 $? "$work/out" "$2" "$1"
+}
+model_case "URDF is a directory" "m/.: is a directory; expected a URDF file" "" "s|^urdf: coco_locomotive.urdf|urdf: .|"
+model_case "URDF name 300 characters" "cannot open the URDF file: File name too long" "" \
+  "s|^urdf: coco_locomotive.urdf|urdf: $(printf 'u%.0s' $(seq 300)).urdf|"
+model_case "urdfdom failure, its console quiet" "coco_locomotive.urdf: not a valid URDF: " \
+  's|<parent link="bogie_front"/>|<parent link="bogie_middle"/>|'
+model_case "malformed XML" "coco_locomotive.urdf:15:" 's|^<robot name="coco_heavy_haul_locomotive">|&\n<link name="x"<|'
+model_case "bad inertia" "link 'carbody': inertia (ixx 114000, iyy 3e+06, izz 3e+06, ixy 1e+06, ixz 0, iyz 0) is not positive definite" \
+  's|ixx="1.14e5" ixy="0"|ixx="1.14e5" ixy="1.0e6"|'
+model_case "triangle inequality" "link 'wheelset_1': inertia (ixx 1500, iyy 1351, izz 5000, ixy 0, ixz 0, iyz 0) violates the triangle inequality" \
+  '0,/izz="1500"/s|iyy="1351" iyz="0" izz="1500"|iyy="1351" iyz="0" izz="5000"|'
+model_case "wheel off the rail" "axle centre at z = 0.6 m above the rail" '0,/0.0 0 0.5335/s|"0.0 0 0.5335"|"0.0 0 0.6"|'
+model_case "revolute-free joint type" "type 'continuous'; expected type 'planar'" '0,/type="planar"/s|type="planar"|type="continuous"|'
+deep=$(printf '<a>%.0s' $(seq 100000); printf '</a>%.0s' $(seq 100000))
+rm -rf "$work/m"; mkdir -p "$work/m"
+{ echo '<?xml version="1.0"?>'; echo '<robot name="deep">'; echo "$deep"; echo '</robot>'; } >"$work/m/coco_locomotive.urdf"
+cp "$source_dir/models/coco_locomotive.yaml" "$work/m/"
+sed -e "s|file: ../models/coco_locomotive.yaml|file: $work/m/coco_locomotive.yaml|" \
+  -e "s|file: ../models/ac_induction_drive.yaml|file: $source_dir/models/ac_induction_drive.yaml|" \
+  "$source_dir/configs/case1_locomotive.yaml" >"$work/m/config.yaml"
+"$locosim" run "$work/m/config.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "coco_locomotive.urdf:3: XML elements nested more than 64 deep" "URDF nested 100000 deep"
+[ -e "$work/bad.h5" ] || [ -e "$work/bad.h5.partial" ] && fail "bad input: a result file was written"
+
+# A path error in a key this test does not own the check of (locomotive_model.file): one line,
+# either the bad-input message (exit 2) or, at worst, the last-resort `internal:` line (exit 1).
+sed "s|file: ../models/coco_locomotive.yaml|file: $(printf 'f%.0s' $(seq 300)).yaml|" \
+  "$source_dir/configs/case1_locomotive.yaml" >"$work/long_model.yaml"
+"$locosim" run "$work/long_model.yaml" -o "$work/bad.h5" >"$work/out" 2>&1; code=$?
+case $code in
+  1) expect_one_error 1 $code "$work/out" "locosim: error: internal: " "300-character model file name (last resort)" ;;
+  *) expect_one_error 2 $code "$work/out" "File name too long" "300-character model file name" ;;
+esac
+
 [ $failures -eq 0 ] && echo "cli tests passed"
 exit $failures
