@@ -136,7 +136,7 @@ model_case "bad inertia" "link 'carbody': inertia (ixx 114000, iyy 3e+06, izz 3e
 model_case "triangle inequality" "link 'wheelset_1': inertia (ixx 1500, iyy 1351, izz 5000, ixy 0, ixz 0, iyz 0) violates the triangle inequality" \
   '0,/izz="1500"/s|iyy="1351" iyz="0" izz="1500"|iyy="1351" iyz="0" izz="5000"|'
 model_case "wheel off the rail" "axle centre at z = 0.6 m above the rail" '0,/0.0 0 0.5335/s|"0.0 0 0.5335"|"0.0 0 0.6"|'
-model_case "revolute-free joint type" "type 'continuous'; expected type 'planar'" '0,/type="planar"/s|type="planar"|type="continuous"|'
+model_case "non-planar joint type" "type 'continuous'; expected type 'planar'" '0,/type="planar"/s|type="planar"|type="continuous"|'
 deep=$(printf '<a>%.0s' $(seq 100000); printf '</a>%.0s' $(seq 100000))
 rm -rf "$work/m"; mkdir -p "$work/m"
 { echo '<?xml version="1.0"?>'; echo '<robot name="deep">'; echo "$deep"; echo '</robot>'; } >"$work/m/coco_locomotive.urdf"
