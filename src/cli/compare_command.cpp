@@ -255,7 +255,7 @@ int compareCommand(const CompareOptions& options) {
       v.error = e.what();
       v.exit_code = -1;  // reported as "locosim: error: writing …", exit 1
     } catch (const std::exception& e) {
-      v.error = e.what();
+      v.error = oneLine(e.what());
       v.exit_code = 1;
     }
     v.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();

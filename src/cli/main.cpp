@@ -15,19 +15,6 @@
 #include "core/errors.h"
 #include "core/scenario_runner.h"
 
-namespace {
-/// A message on one line: line breaks (Simbody's exceptions have several) become spaces.
-std::string oneLine(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    const char d = (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
-    if (d == ' ' && (out.empty() || out.back() == ' ')) continue;
-    out += d;
-  }
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  return out;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"locosim — heavy-haul locomotive traction and adhesion simulator"};
@@ -44,10 +31,10 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   } catch (const locosim::ConfigError& e) {
-    std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
+    std::cerr << "locosim: error: " << locosim::oneLine(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "locosim: error: internal: " << oneLine(e.what()) << "\n";
+    std::cerr << "locosim: error: internal: " << locosim::oneLine(e.what()) << "\n";
     return 1;
   } catch (...) {
     std::cerr << "locosim: error: internal: an unknown exception\n";

@@ -86,7 +86,7 @@ int runCommand(const RunOptions& options) {
     std::cerr << (bar_shown ? "\n" : "") << "locosim: run stopped: " << e.what() << "; no result file written\n";
     return 1;
   } catch (const ConfigError& e) {  // the size limit, checked when the model declares its channels
-    std::cerr << (bar_shown ? "\n" : "") << "locosim: error: " << e.what() << "\n";
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: error: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const OutputError& e) {
     std::cerr << (bar_shown ? "\n" : "") << "locosim: error: " << e.what() << "\n";

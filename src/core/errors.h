@@ -1,7 +1,8 @@
 // locosim — error types.
 // Owns: the exception classes that reach the user. ConfigError is bad input (a file, a key,
 // a value); SimulationError is a run that could not continue (NaN, runaway wheel spin) and
-// names the time and the signal. Both carry a complete, user-readable message.
+// names the time and the signal. Both carry a complete, user-readable message. oneLine()
+// puts any message (Simbody's span several lines) on the one line the command prints.
 #pragma once
 
 #include <stdexcept>
@@ -26,5 +27,17 @@ class RunCancelled : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// `text` on one line: line breaks and tabs become single spaces, trailing space removed.
+inline std::string oneLine(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const char d = (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+    if (d == ' ' && (out.empty() || out.back() == ' ')) continue;
+    out += d;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
 
 }  // namespace locosim

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 namespace locosim {
@@ -34,12 +32,13 @@ void readInductionDrive(const ConfigNode& node, InductionDriveParameters& p) {
     const std::string file = node.text("file");
     const std::filesystem::path base = std::filesystem::path(node.fileName()).parent_path();
     const std::string path = (base / file).lexically_normal().string();
-    if (!std::filesystem::exists(path)) node.fail("file", "names no file (looked for " + path + ")");
-    const ConfigNode data = ConfigNode::loadFile(path);
+    std::error_code error;
+    if (!std::filesystem::exists(path, error))
+      node.fail("file", error ? "cannot be looked up (" + path + "): " + error.message() : "names no file (looked for " + path + ")");
+    p.data_file_text = ConfigNode::readInputFile(path, "drive file", ConfigNode::kMaxFileBytes);
+    const ConfigNode data = ConfigNode::loadText(p.data_file_text, path);
     readInductionData(data, p);
     data.rejectUnknownKeys();
-    std::ifstream in(path);
-    p.data_file_text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     p.data_file = path;
   } else {
     readInductionData(node, p);

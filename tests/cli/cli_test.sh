@@ -148,15 +148,16 @@ sed -e "s|file: ../models/coco_locomotive.yaml|file: $work/m/coco_locomotive.yam
 expect_one_error 2 $? "$work/out" "coco_locomotive.urdf:3: XML elements nested more than 64 deep" "URDF nested 100000 deep"
 [ -e "$work/bad.h5" ] || [ -e "$work/bad.h5.partial" ] && fail "bad input: a result file was written"
 
-# A path error in a key this test does not own the check of (locomotive_model.file): one line,
-# either the bad-input message (exit 2) or, at worst, the last-resort `internal:` line (exit 1).
+# A path the system cannot resolve in a key that names a file: bad input, one line, exit 2.
 sed "s|file: ../models/coco_locomotive.yaml|file: $(printf 'f%.0s' $(seq 300)).yaml|" \
   "$source_dir/configs/case1_locomotive.yaml" >"$work/long_model.yaml"
-"$locosim" run "$work/long_model.yaml" -o "$work/bad.h5" >"$work/out" 2>&1; code=$?
-case $code in
-  1) expect_one_error 1 $code "$work/out" "locosim: error: internal: " "300-character model file name (last resort)" ;;
-  *) expect_one_error 2 $code "$work/out" "File name too long" "300-character model file name" ;;
-esac
+"$locosim" run "$work/long_model.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "locomotive_model.file = " "300-character model file name"
+expect_in "File name too long" "$work/out" "300-character model file name"
+sed "s|file: ../models/ac_induction_drive.yaml|file: $(printf 'd%.0s' $(seq 300)).yaml|; s|file: ../models/coco|file: $source_dir/models/coco|" \
+  "$source_dir/configs/acceleration_comparison.yaml" >"$work/long_drive.yaml"
+"$locosim" run "$work/long_drive.yaml" -o "$work/bad.h5" >"$work/out" 2>&1
+expect_one_error 2 $? "$work/out" "power_plant.induction_drive.file = " "300-character drive file name"
 
 [ $failures -eq 0 ] && echo "cli tests passed"
 exit $failures
