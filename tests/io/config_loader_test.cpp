@@ -2,6 +2,7 @@
 // every kind of bad input is rejected with a message naming file, line, key, value and
 // what was expected.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <sys/stat.h>
 
@@ -315,7 +316,7 @@ TEST(StrictReading, QuotedOrTaggedScalarsAreNotNumbers) {
 }
 
 TEST(StrictReading, DriveFilesAreReadAsStrictly) {
-  const auto dir = std::filesystem::temp_directory_path() / "locosim_strict_drive";
+  const auto dir = std::filesystem::temp_directory_path() / ("locosim_strict_drive_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string drive = readFile(std::string(LOCOSIM_SOURCE_DIR) + "/models/ac_induction_drive.yaml");
   const std::string config = replaced(readFile(kComparison), "file: ../models/ac_induction_drive.yaml",
@@ -343,7 +344,7 @@ std::string fileErrorOf(const std::string& path) {
 }
 
 TEST(StrictReading, FilesThatAreNotConfigsAreRefusedBeforeParsing) {
-  const auto dir = std::filesystem::temp_directory_path() / "locosim_strict_files";
+  const auto dir = std::filesystem::temp_directory_path() / ("locosim_strict_files_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "a_directory.yaml");
   EXPECT_EQ(fileErrorOf((dir / "a_directory.yaml").string()),

@@ -1,6 +1,7 @@
 // Tests of the HDF5 result writer: layout, units, values read back with the HDF5 library,
 // and no complete-looking file after a failed run.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <H5Cpp.h>
 
@@ -30,7 +31,7 @@ ChannelLayout smallLayout() {
 }
 
 TEST(Hdf5ResultWriter, WritesChunkedDatasetsWithUnitsAndRenamesOnCommit) {
-  const std::string path = (std::filesystem::temp_directory_path() / "locosim_writer_test.h5").string();
+  const std::string path = (std::filesystem::temp_directory_path() / ("locosim_writer_test_" + std::to_string(::getpid()) + ".h5")).string();
   std::filesystem::remove(path);
   const int rows = 10;  // more than one block of 4 rows, with a partial last block
   {
@@ -80,7 +81,7 @@ TEST(Hdf5ResultWriter, WritesChunkedDatasetsWithUnitsAndRenamesOnCommit) {
 }
 
 TEST(Hdf5ResultWriter, LeavesNothingWhenNotCommitted) {
-  const std::string path = (std::filesystem::temp_directory_path() / "locosim_writer_abort.h5").string();
+  const std::string path = (std::filesystem::temp_directory_path() / ("locosim_writer_abort_" + std::to_string(::getpid()) + ".h5")).string();
   std::filesystem::remove(path);
   std::string temporary;
   {

@@ -1,6 +1,7 @@
 // Tests of the locomotive description: the default model's numbers and numbering, and the
 // rejection of malformed models with a message naming the element.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,7 @@ using test::readFile;
 /// or in the URDF, and returns the error message of loading it ("" if it loads).
 std::string errorOfVariant(const std::string& yaml_from, const std::string& yaml_to, const std::string& urdf_from = "",
                            const std::string& urdf_to = "") {
-  const auto dir = std::filesystem::temp_directory_path() / "locosim_model_variant";
+  const auto dir = std::filesystem::temp_directory_path() / ("locosim_model_variant_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::string yaml = readFile(kModels + "coco_locomotive.yaml"), urdf = readFile(kModels + "coco_locomotive.urdf");
   if (!yaml_from.empty()) {
@@ -70,7 +71,7 @@ TEST(LocomotiveDescription, AxleNumberingFollowsPositionNotNames) {
   };
   swap(yaml);
   swap(urdf);
-  const auto dir = std::filesystem::temp_directory_path() / "locosim_model_swapped";
+  const auto dir = std::filesystem::temp_directory_path() / ("locosim_model_swapped_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream((dir / "coco_locomotive.yaml").string()) << yaml;
   std::ofstream((dir / "coco_locomotive.urdf").string()) << urdf;
@@ -171,7 +172,7 @@ TEST(LocomotiveDescription, InertiaChecksIncludeTheOffDiagonalTerms) {
 }
 
 TEST(LocomotiveDescription, UrdfFilesThatCannotBeReadAreNamed) {
-  expectIn(errorOfVariant("urdf: coco_locomotive.urdf", "urdf: ."), "locosim_model_variant/.: is a directory; expected a URDF file");
+  expectIn(errorOfVariant("urdf: coco_locomotive.urdf", "urdf: ."), "/.: is a directory; expected a URDF file");
   const std::string long_name = std::string(300, 'u') + ".urdf";
   expectIn(errorOfVariant("urdf: coco_locomotive.urdf", "urdf: " + long_name),
            long_name + ": cannot open the URDF file: File name too long");
