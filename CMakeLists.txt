@@ -18,6 +18,15 @@ endforeach()
 
 option(LOCOSIM_BUILD_TESTS "Build the unit and scenario tests" ON)
 option(LOCOSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(LOCOSIM_SANITIZE "Build everything with AddressSanitizer and UBSan (halting on UB)" OFF)
+option(LOCOSIM_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang++)" OFF)
+
+# docs/testing.md: ASan + UBSan for the whole build; any undefined behaviour aborts the run.
+if(LOCOSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
 
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(urdfdom REQUIRED CONFIG)
@@ -33,6 +42,9 @@ add_subdirectory(src)
 if(LOCOSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LOCOSIM_BUILD_FUZZERS AND NOT LOCOSIM_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)   # scripts/fuzz.sh: the libFuzzer targets alone
 endif()
 if(LOCOSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,5 +1,6 @@
 # locosim — tests. `ctest` runs the unit tests (GoogleTest), the reference-study
-# acceptance tests, the command-line tests and the plot-script test.
+# acceptance tests, the command-line tests, the plot-script tests and the fuzz-target replays.
+# Label `unit`: the GoogleTest tests and the replays (what the sanitizer build runs).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -30,7 +31,7 @@ add_executable(locosim_tests
 target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(locosim_tests PRIVATE LOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(locosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-gtest_discover_tests(locosim_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(locosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_test(NAME cli.locosim_command
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
@@ -42,3 +43,6 @@ add_test(NAME cli.compare
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.output_safety
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+
+# Replays of the fuzz targets' regression inputs and seeds (tests/fuzz, docs/testing.md).
+add_subdirectory(fuzz)
