@@ -2,7 +2,10 @@
 # locosim — one-command set-up on Debian 12.
 #   scripts/setup.sh run    install what is missing, build (Release), run the default
 #                           scenario (Case 1) → results/case1_constant_speed.{h5,png}
-#   scripts/setup.sh test   install what is missing, build (Release), run every test (ctest)
+#   scripts/setup.sh test   install what is missing, build (Release), run every test (ctest),
+#                           then build build-sanitize/ (LOCOSIM_SANITIZE=ON: ASan + UBSan, -O1)
+#                           and run the unit tests (ctest -L unit) under the sanitizers
+#                           (docs/testing.md). LOCOSIM_SKIP_SANITIZE=1 leaves that step out.
 # Run as root (or with sudo available). Only Debian packages are used; nothing is downloaded
 # at build time.
 set -euo pipefail
@@ -40,6 +43,18 @@ case "$mode" in
     /usr/bin/python3 scripts/plot_results.py results/case1_constant_speed.h5
     ;;
   test)
-    ctest --test-dir build --output-on-failure -j"$jobs"
+    status=0   # a failing ctest still lets the sanitizer step run; both decide the exit status
+    ctest --test-dir build --output-on-failure -j"$jobs" || status=$?
+    if [ "${LOCOSIM_SKIP_SANITIZE:-0}" != 1 ]; then
+      # The unit tests and the fuzz replays again, under AddressSanitizer (with leak
+      # detection) and UBSan; any report fails the test. -O1 keeps the build short.
+      cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
+        -DLOCOSIM_SANITIZE=ON -DLOCOSIM_BUILD_BENCHMARKS=OFF
+      cmake --build build-sanitize -j"$jobs" --target locosim_tests \
+        scenario_loader_replay model_loader_replay urdf_loader_replay
+      ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ctest --test-dir build-sanitize -L unit --output-on-failure -j"$jobs" || status=$?
+    fi
+    exit "$status"
     ;;
 esac
