@@ -61,6 +61,10 @@ run_one() {
   crashes=$(find "$work/artifacts/$target" -type f | wc -l)
   printf 'locosim fuzz: %-16s %s executions in %d s, exit %d, %d crash input(s) in %s (log %s)\n' \
     "$target" "$runs" $((SECONDS - start)) "$status" "$crashes" "$work/artifacts/$target" "$log"
+  if [ "$status" -ne 0 ] && [ "${FUZZ_KEEP_GOING:-0}" != 1 ]; then
+    echo "locosim fuzz: $target stopped at its first crash (an open regression input in the seeds stops it at once);" \
+         "FUZZ_KEEP_GOING=1 goes on past crashes"
+  fi
 }
 
 running=0
