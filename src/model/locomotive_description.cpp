@@ -162,6 +162,26 @@ std::string jointTypeName(int type) {
   }
 }
 
+/// urdfdom 3.0.1 passes some attribute values into the format string of its log messages, so a
+/// '%' in one crashes the process inside console_bridge (tests/fuzz regression inputs). No URDF
+/// value needs one: refuse it, naming the place, before urdfdom sees the text. Comments are
+/// not passed on by urdfdom and may contain anything.
+void rejectPercentSigns(const TiXmlNode* node, const std::string& path) {
+  for (const TiXmlNode* child = node->FirstChild(); child; child = child->NextSibling()) {
+    if (const TiXmlElement* element = child->ToElement()) {
+      for (const TiXmlAttribute* a = element->FirstAttribute(); a; a = a->Next())
+        if (std::strchr(a->Value(), '%'))
+          throw ConfigError(path + ":" + std::to_string(a->Row()) + ": <" + element->ValueStr() + " " + a->Name() +
+                            "=\"" + a->Value() + "\">: a '%' is not valid in a URDF value; expected numbers or a name");
+      rejectPercentSigns(element, path);
+    } else if (const TiXmlText* text = child->ToText()) {
+      if (std::strchr(text->Value(), '%'))
+        throw ConfigError(path + ":" + std::to_string(text->Row()) + ": text '" + text->ValueStr() +
+                          "': a '%' is not valid in a URDF; expected elements and attributes");
+    }
+  }
+}
+
 UrdfBodies readUrdf(const std::string& urdf_path) {
   UrdfBodies out;
   out.text = ConfigNode::readInputFile(urdf_path, "URDF file", kMaxUrdfBytes);
@@ -172,6 +192,7 @@ UrdfBodies readUrdf(const std::string& urdf_path) {
     if (xml.Error())
       throw ConfigError(urdf_path + ":" + std::to_string(xml.ErrorRow()) + ":" + std::to_string(xml.ErrorCol()) +
                         ": not well-formed XML: " + xml.ErrorDesc());
+    rejectPercentSigns(&xml, urdf_path);
   }
   urdf::ModelInterfaceSharedPtr model;
   std::string urdfdom_says;

@@ -188,6 +188,16 @@ TEST(LocomotiveDescription, UrdfFilesThatCannotBeReadAreNamed) {
            "coco_locomotive.urdf: not a valid URDF: ");
 }
 
+TEST(LocomotiveDescription, APercentSignInAUrdfValueIsRefusedBeforeUrdfdomSeesIt) {
+  // urdfdom 3.0.1 would use the value as a printf format and crash (tests/fuzz regressions).
+  expectIn(errorOfVariant("", "", "<origin xyz=\"6.75 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"6.75 0 0\" rpy=\"%n\"/>"),
+           "coco_locomotive.urdf:");
+  expectIn(errorOfVariant("", "", "<origin xyz=\"6.75 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"6.75 0 0\" rpy=\"%n\"/>"),
+           ": <origin rpy=\"%n\">: a '%' is not valid in a URDF value");
+  EXPECT_EQ(errorOfVariant("", "", "<robot name=\"coco_heavy_haul_locomotive\">",
+                           "<robot name=\"coco_heavy_haul_locomotive\"><!-- 100 % comments are fine -->"), "");
+}
+
 TEST(LocomotiveDescription, DeeplyNestedUrdfIsRefusedWithoutParsing) {
   std::string deep;
   for (int i = 0; i < 100000; ++i) deep += "<a>";
