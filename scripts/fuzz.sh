@@ -23,17 +23,8 @@ extra=()
 
 packages=(clang libclang-rt-14-dev cmake ninja-build
           libsimbody-dev liburdfdom-dev libhdf5-dev libeigen3-dev libyaml-cpp-dev libcli11-dev)
-missing=()
-for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "locosim fuzz: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+source scripts/debian_packages.sh
+install_missing_packages "locosim fuzz" "${packages[@]}"
 
 # The library is instrumented for coverage (fuzzer-no-link); the targets link libFuzzer.
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \

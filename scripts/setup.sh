@@ -21,17 +21,8 @@ packages=(cmake ninja-build g++ pkg-config
           libsimbody-dev liburdfdom-dev libhdf5-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libgtest-dev libbenchmark-dev
           python3 python3-numpy python3-h5py python3-matplotlib)
-missing=()
-for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "locosim: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+source scripts/debian_packages.sh
+install_missing_packages "locosim" "${packages[@]}"
 
 jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release

@@ -475,6 +475,15 @@ std::vector<std::string> ConfigNode::textList(const std::string& key) const {
   return values;
 }
 
+std::string ConfigNode::filePath(const std::string& key) const {
+  const std::filesystem::path base = std::filesystem::path(fileName()).parent_path();
+  const std::string path = (base / text(key)).lexically_normal().string();
+  std::error_code error;
+  if (!std::filesystem::exists(path, error))
+    fail(key, error ? "cannot be looked up (" + path + "): " + error.message() : "names no file (looked for " + path + ")");
+  return path;
+}
+
 std::vector<std::string> ConfigNode::names() const {
   std::vector<std::string> keys;
   for (const auto& entry : node_) keys.push_back(entry.first.Scalar());

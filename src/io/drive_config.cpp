@@ -2,7 +2,6 @@
 #include "io/drive_config.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <vector>
 
 namespace locosim {
@@ -29,12 +28,7 @@ void readInductionData(const ConfigNode& node, InductionDriveParameters& p) {
 
 void readInductionDrive(const ConfigNode& node, InductionDriveParameters& p) {
   if (node.has("file")) {  // the data in a drive file (models/ac_induction_drive.yaml), read as strictly
-    const std::string file = node.text("file");
-    const std::filesystem::path base = std::filesystem::path(node.fileName()).parent_path();
-    const std::string path = (base / file).lexically_normal().string();
-    std::error_code error;
-    if (!std::filesystem::exists(path, error))
-      node.fail("file", error ? "cannot be looked up (" + path + "): " + error.message() : "names no file (looked for " + path + ")");
+    const std::string path = node.filePath("file");
     p.data_file_text = ConfigNode::readInputFile(path, "drive file", ConfigNode::kMaxFileBytes);
     const ConfigNode data = ConfigNode::loadText(p.data_file_text, path);
     readInductionData(data, p);

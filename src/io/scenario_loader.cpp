@@ -62,12 +62,7 @@ void readLocomotive(const ConfigNode& node, Scenario& sc) {
 }
 
 void readLocomotiveModel(const ConfigNode& node, Scenario& sc) {
-  const std::string file = node.text("file");
-  const std::filesystem::path base = std::filesystem::path(node.fileName()).parent_path();
-  const std::string path = (base / file).lexically_normal().string();
-  std::error_code error;
-  if (!std::filesystem::exists(path, error))
-    node.fail("file", error ? "cannot be looked up (" + path + "): " + error.message() : "names no file (looked for " + path + ")");
+  const std::string path = node.filePath("file");
   auto description = std::make_shared<LocomotiveDescription>(LocomotiveDescription::load(path));
   sc.train.locomotive_mass_kg = description->totalMass_kg();
   sc.train.locomotive_axles = LocomotiveDescription::kAxles;
