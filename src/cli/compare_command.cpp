@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "cli/output_limits.h"
+#include "cli/stop_signals.h"
 #include "cli/plot_script.h"
 #include "control/traction_controller.h"
 #include "core/errors.h"
@@ -45,12 +46,6 @@
 namespace locosim {
 namespace {
 
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};
-extern "C" void onCompareSignal(int signal) {
-  g_signal.store(signal);
-  g_interrupted.store(true);
-}
 
 struct CompareOptions {
   std::string config;
@@ -132,18 +127,13 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
     for (double share : f.bogie_torque_share) row.push_back(fixed(share, 4));
     rows.push_back(row);
   }
-  OutputFile csv_file(base + "_summary.csv");
-  std::ofstream csv(csv_file.temporaryPath());
+  std::ostringstream csv, md;
   for (std::size_t i = 0; i < header.size(); ++i) csv << (i ? "," : "") << header[i];
   csv << "\n";
   for (const auto& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) csv << (i ? "," : "") << row[i];
     csv << "\n";
   }
-  csv.close();
-  if (!csv) throw OutputError(csv_file.target(), "the write failed (disk full or file too large?)");
-  OutputFile md_file(base + "_summary.md");
-  std::ofstream md(md_file.temporaryPath());
   md << "# Comparison: " << std::filesystem::path(base).filename().string() << "\n\n";
   md << "Traction phase: from the first row with notch > 0 until the target speed ("
      << (std::isfinite(target_kmh) ? fixed(target_kmh, 1) + " km/h" : std::string("none: to the end")) << ").\n"
@@ -169,8 +159,10 @@ void writeSummary(const std::string& base, const std::vector<Variant>& variants,
   perAxle("max creep", 6 + axles);
   perAxle("slip energy [kJ]", 6 + 2 * axles);
   perAxle("share of the bogie's torque", 6 + 3 * axles);
-  md.close();
-  if (!md) throw OutputError(md_file.target(), "the write failed (disk full or file too large?)");
+  // Both files complete before either is published.
+  OutputFile csv_file(base + "_summary.csv"), md_file(base + "_summary.md");
+  csv_file.writeText(csv.str());
+  md_file.writeText(md.str());
   csv_file.commit();
   md_file.commit();
 }
@@ -228,26 +220,22 @@ int compareCommand(const CompareOptions& options) {
   std::printf("comparing %zu variants of %s, %zu at a time, on %u cores\n", variants.size(), options.config.c_str(),
               jobs, std::thread::hardware_concurrency());
   std::fflush(stdout);
-  std::signal(SIGINT, onCompareSignal);
-  std::signal(SIGTERM, onCompareSignal);
-  std::signal(SIGHUP, onCompareSignal);
+  const std::atomic<bool>& stop = installStopSignals();
   const auto start = std::chrono::steady_clock::now();
-  const double max_bytes = options.max_output_gb * 1e9;
-  const std::string limit_option = "--max-output-gb (now " + ConfigNode::numberText(options.max_output_gb) + ")";
   auto runVariant = [&](Variant& v) {
     const auto begin = std::chrono::steady_clock::now();
     try {
-      if (g_interrupted.load()) throw RunCancelled("not started");
+      if (stopRequested()) throw RunCancelled("not started");
       Hdf5ResultWriter writer(v.output);
-      writer.limitSize(resultRows(v.scenario), max_bytes, limit_option);
+      limitResultSize(writer, v.scenario, options.max_output_gb);
       ComparisonMetrics metrics(writer, v.scenario.target_speed_m_s);
       RunMonitor monitor;
-      monitor.cancel = &g_interrupted;
+      monitor.cancel = &stop;
       runScenario(v.scenario, metrics, monitor);
       v.figures = metrics.figures();
     } catch (const RunCancelled& e) {
       v.error = e.what();
-      v.exit_code = 128 + (g_signal.load() > 0 ? g_signal.load() : SIGINT);
+      v.exit_code = stopExitCode();
     } catch (const ConfigError& e) {
       v.error = e.what();
       v.exit_code = 2;
@@ -270,10 +258,9 @@ int compareCommand(const CompareOptions& options) {
   for (auto& thread : threads) thread.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double sum = 0.0;
-  if (g_interrupted.load()) {
-    const int signal = g_signal.load() > 0 ? g_signal.load() : SIGINT;
-    std::cerr << "locosim: comparison interrupted (" << signalName(signal) << "); the variants that had not finished left no file\n";
-    return 128 + signal;
+  if (stopRequested()) {
+    std::cerr << "locosim: comparison interrupted (" << signalName(stopSignal()) << "); the variants that had not finished left no file\n";
+    return stopExitCode();
   }
   int exit_code = 0;
   for (const Variant& v : variants) {

@@ -1,10 +1,10 @@
-// locosim — the output size limit and signal names shared by the commands that write results.
+// locosim — the output size limit shared by the commands that write results.
 #pragma once
 
-#include <csignal>
-#include <string>
 
 #include "core/scenario.h"
+#include "io/config_node.h"
+#include "io/hdf5_result_writer.h"
 
 namespace locosim {
 
@@ -16,13 +16,11 @@ inline long long resultRows(const Scenario& scenario) {
   return static_cast<long long>(scenario.simulation.duration_s / scenario.simulation.step_s + 0.5) + 1;
 }
 
-inline std::string signalName(int signal) {
-  switch (signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return "signal " + std::to_string(signal);
-  }
+/// Refuses, when the model declares its channels, a result of `scenario` above `max_output_gb`
+/// (the --max-output-gb option, named with its value in the message).
+inline void limitResultSize(Hdf5ResultWriter& writer, const Scenario& scenario, double max_output_gb) {
+  writer.limitSize(resultRows(scenario), max_output_gb * 1e9,
+                   "--max-output-gb (now " + ConfigNode::numberText(max_output_gb) + ")");
 }
 
 }  // namespace locosim

@@ -19,6 +19,7 @@
 #include "core/errors.h"
 #include "core/scenario_runner.h"
 #include "cli/output_limits.h"
+#include "cli/stop_signals.h"
 #include "io/config_node.h"
 #include "io/hdf5_result_writer.h"
 #include "io/output_target.h"
@@ -26,13 +27,6 @@
 
 namespace locosim {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};
-extern "C" void onInterrupt(int signal) {
-  g_signal.store(signal);
-  g_interrupted.store(true);
-}
 
 struct RunOptions {
   std::string config;
@@ -58,19 +52,16 @@ int runCommand(const RunOptions& options) {
     std::cerr << "locosim: error: " << e.what() << "\n";
     return 2;
   }
-  std::signal(SIGINT, onInterrupt);
-  std::signal(SIGTERM, onInterrupt);
-  std::signal(SIGHUP, onInterrupt);
+  const std::atomic<bool>& stop = installStopSignals();
   bool bar_shown = false;
   try {
     Hdf5ResultWriter writer(output);
-    writer.limitSize(resultRows(scenario), options.max_output_gb * 1e9, "--max-output-gb (now " +
-                     ConfigNode::numberText(options.max_output_gb) + ")");
+    limitResultSize(writer, scenario, options.max_output_gb);
     ProgressBar bar(!options.quiet);
     bar_shown = bar.shown();
     RunMonitor monitor;
     monitor.progress = [&bar](double fraction) { bar.update(fraction); };
-    monitor.cancel = &g_interrupted;
+    monitor.cancel = &stop;
     const RunSummary summary = runScenario(scenario, writer, monitor);
     bar.finish();
     std::printf("%s: simulated %.3f s (%lld steps) in %.3f s wall time, real-time factor %.0f -> %s\n",
@@ -78,10 +69,9 @@ int runCommand(const RunOptions& options) {
                 summary.wall_time_s, summary.realTimeFactor(), output.c_str());
     return 0;
   } catch (const RunCancelled& e) {
-    const int signal = g_signal.load();
-    std::cerr << (bar_shown ? "\n" : "") << "locosim: " << e.what() << " (" << signalName(signal)
+    std::cerr << (bar_shown ? "\n" : "") << "locosim: " << e.what() << " (" << signalName(stopSignal())
               << "); no result file written\n";
-    return 128 + (signal > 0 ? signal : SIGINT);
+    return stopExitCode();
   } catch (const SimulationError& e) {
     std::cerr << (bar_shown ? "\n" : "") << "locosim: run stopped: " << e.what() << "; no result file written\n";
     return 1;

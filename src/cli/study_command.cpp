@@ -14,7 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 
@@ -52,8 +52,7 @@ int studyCommand(const StudyOptions& options) {
   }
   const std::vector<AdhesionCurvePoint> points = runAdhesionCurveStudy(study);
   try {
-    OutputFile file(csv);
-    std::ofstream out(file.temporaryPath());
+    std::ostringstream out;
     out << "reference_creep,dc_locomotive_kN,ac_bogie_induction_kN,ac_bogie_torque_source_kN,ac_individual_kN,"
            "dc_creep_axle1,dc_creep_axle2,dc_creep_axle3,dc_voltage_V,"
            "induction_creep_axle1,induction_creep_axle2,induction_creep_axle3,"
@@ -72,8 +71,8 @@ int studyCommand(const StudyOptions& options) {
                     p.induction_frequency_Hz);
       out << line;
     }
-    out.close();
-    if (!out) throw OutputError(csv, "the write failed (disk full or file too large?)");
+    OutputFile file(csv);
+    file.writeText(out.str());
     file.commit();
   } catch (const OutputError& e) {
     std::cerr << "locosim: error: " << e.what() << "\n";

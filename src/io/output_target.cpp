@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
 #include "core/errors.h"
@@ -110,6 +111,13 @@ OutputFile::OutputFile(std::string target) : target_(std::move(target)) {
 }
 
 OutputFile::~OutputFile() { discard(); }
+
+void OutputFile::writeText(const std::string& text) {
+  std::ofstream out(temporary_, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw OutputError(target_, "the write failed (disk full or file too large?)");
+}
 
 void OutputFile::commit() {
   if (done_) return;

@@ -59,6 +59,9 @@ class OutputFile {
   const std::string& target() const { return target_; }
   /// "<target>.XXXXXX.partial", created empty and owned by this object.
   const std::string& temporaryPath() const { return temporary_; }
+  /// Writes `text` as the temporary file's whole content (for text results: CSV, Markdown).
+  /// Throws OutputError if the write fails (full disk, file-size limit).
+  void writeText(const std::string& text);
   /// Renames the temporary file over the target. Throws OutputError.
   void commit();
   /// Removes the temporary file (also done by the destructor unless committed).
