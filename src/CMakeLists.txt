@@ -29,6 +29,10 @@ add_library(locosim_lib STATIC
   model/axial_spring_damper.cpp
   model/locomotive_forces.cpp
   model/locomotive_model.cpp
+  model/locomotive_mechanics.cpp
+  model/planar_mechanics.cpp
+  model/spatial_suspension_elements.cpp
+  model/track_follower.cpp
   powertrain/dc_generator_drive.cpp
   powertrain/dc_series_motor.cpp
   powertrain/drive_table.cpp

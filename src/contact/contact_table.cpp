@@ -235,7 +235,7 @@ ContactState ContactGeometry::solve(double y) const {
   st.roll_rad = roll;
   st.axle_height_m = std::max(-L.gap1, -R.gap1);
   const double h = st.axle_height_m;
-  auto fill = [&](int side, const Search& s, WheelContact* wc) {
+  auto fill = [&](int side, const Search& s, WheelContactPoints* wc) {
     wc->first = describe(side, y, roll, h, s.u1, h + s.gap1);
     if (std::isfinite(s.gap2) && h + s.gap2 < geometry_.second_contact_tolerance_m) {
       wc->second = describe(side, y, roll, h, s.u2, h + s.gap2);

@@ -51,7 +51,7 @@ struct ContactPoint {
 };
 
 /// Both contact points (the first at the minimum gap, the second if within tolerance) of one wheel.
-struct WheelContact {
+struct WheelContactPoints {
   ContactPoint first;
   ContactPoint second;
 };
@@ -61,7 +61,7 @@ struct ContactState {
   double lateral_displacement_m = 0.0;  ///< y of the wheelset centre relative to the track centre line
   double roll_rad = 0.0;                ///< about x, + lifts the left wheel
   double axle_height_m = 0.0;           ///< wheelset centre above the rail tops
-  WheelContact left, right;
+  WheelContactPoints left, right;
   double delta_r_m = 0.0;               ///< Δr = r_left − r_right of the first contact points
 };
 

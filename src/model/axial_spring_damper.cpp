@@ -28,11 +28,22 @@ ElementWrenches axialSpringDamperWrenches(const AxialSpringDamperElement& s, con
   const Vec3 pa = a.X.p() + ra, pb = b.X.p() + rb;
   const Vec3 va = a.origin_velocity + a.angular_velocity % ra, vb = b.origin_velocity + b.angular_velocity % rb;
   ElementWrenches out;
-  out.deflection = (pb[s.axis] - pa[s.axis]) - s.rest;
-  out.deflection_rate = vb[s.axis] - va[s.axis];
-  out.force = s.preload - s.stiffness * out.deflection - s.damping * out.deflection_rate;
   Vec3 F(0);
-  F[s.axis] = out.force;
+  if (!s.axis_in_body_a) {
+    out.deflection = (pb[s.axis] - pa[s.axis]) - s.rest;
+    out.deflection_rate = vb[s.axis] - va[s.axis];
+    out.force = s.preload - s.stiffness * out.deflection - s.damping * out.deflection_rate;
+    F[s.axis] = out.force;
+  } else {
+    const Vec3 e = a.X.R().col(s.axis).asVec3();
+    out.deflection = ~(pb - pa) * e - s.rest;
+    out.deflection_rate = ~(vb - va) * e + ~(pb - pa) * (a.angular_velocity % e);
+    double stretch = out.deflection;
+    if (s.clearance > 0.0)
+      stretch = stretch > s.clearance ? stretch - s.clearance : stretch < -s.clearance ? stretch + s.clearance : 0.0;
+    out.force = s.preload - s.stiffness * stretch - s.damping * out.deflection_rate;
+    F = out.force * e;
+  }
   // The couple of the two end forces, carried by the element's end fixings into the bodies.
   const Vec3 couple = -((pb - pa) % F);
   const double share_a = s.a_spins ? 0.0 : s.b_spins ? 1.0 : 0.5;

@@ -24,11 +24,17 @@ namespace locosim {
 struct AxialSpringDamperElement {
   int body_a = 0, body_b = 0;              ///< body indices (LocomotiveDescription order)
   SimTK::Vec3 station_a{0}, station_b{0};  ///< in each body's frame [m]
-  int axis = 2;                            ///< 0 = x, 2 = z of the ground frame
+  int axis = 2;                            ///< 0 = x, 1 = y, 2 = z (of the ground frame, or of A's, see below)
   double rest = 0.0;                       ///< separation along the axis at which the force is the preload [m]
   double stiffness = 0.0, damping = 0.0;   ///< [N/m], [N·s/m]
   double preload = 0.0;                    ///< force on B along +axis at rest [N]
   bool a_spins = false, b_spins = false;   ///< a wheelset: carries no share of the couple
+  /// false (planar model): the axis is Ground's. true (spatial model): the axis is body A's,
+  /// turning with it (a bogie's primary springs follow the bogie round a curve).
+  bool axis_in_body_a = false;
+  /// > 0: a bump stop — no stiffness force within ±clearance of the rest separation, the
+  /// stiffness acting on the excess beyond it [m].
+  double clearance = 0.0;
 };
 
 /// Pose and velocity of one body in the ground frame.
@@ -41,7 +47,7 @@ struct ElementWrenches {
   SimTK::SpatialVec on_a, on_b;  ///< about each body's origin, ground frame
   double force = 0.0;            ///< the element's axial force on B along +axis [N]
   double deflection = 0.0;       ///< (p_b − p_a)·axis − rest: separation change from the rest geometry [m]
-  double deflection_rate = 0.0;  ///< its time derivative (v_b − v_a)·axis [m/s]
+  double deflection_rate = 0.0;  ///< its time derivative [m/s]: (v_b − v_a)·axis (+ (p_b − p_a)·(ω_A × axis) for A's axis)
 };
 
 /// An element's state as the results report it, with one sign convention for all elements such
@@ -52,7 +58,9 @@ struct ElementWrenches {
 /// * longitudinal (x) elements (axlebox guidance, flexicoil shear, traction rods):
 ///   extension = how far B (bogie or wheelset) has moved forward relative to A (carbody or
 ///   bogie) from the rest geometry, force = the element's push on A along +x (positive in
-///   traction, when the wheelset drives the bogie and the bogie the carbody).
+///   traction, when the wheelset drives the bogie and the bogie the carbody);
+/// * lateral (y) elements of the spatial model likewise: extension = B's move to the left
+///   relative to A, force = the element's push on A along +y.
 /// Extensions are from the static equilibrium geometry (the free length is not modelled).
 struct ElementReading {
   double force_N = 0.0;

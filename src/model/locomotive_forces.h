@@ -18,20 +18,10 @@
 #include "contact/polach.h"
 #include "model/axial_spring_damper.h"
 #include "model/locomotive_description.h"
+#include "model/wheel_contact.h"
 #include "vehicle/train_resistance.h"
 
 namespace locosim {
-
-/// Contact state of one wheel, from the last realisation.
-struct WheelContact {
-  double normal_load_N = 0.0;
-  double creep = 0.0;
-  double slip_velocity_m_s = 0.0;
-  double creep_force_N = 0.0;
-  double ground_speed_m_s = 0.0;
-  double creep_slope_N = 0.0;   ///< |dF/ds| at the current creep (for the step-size guard) [N]
-  int condition = 0;
-};
 
 struct LocomotiveForceSettings {
   ContactPatch patch;

@@ -16,7 +16,7 @@
 #include "core/errors.h"
 #include "core/trapezoid_integral.h"
 #include "core/units.h"
-#include "model/locomotive_forces.h"
+#include "model/locomotive_mechanics.h"
 #include "model/traction_channels.h"
 #include "powertrain/drive_table.h"
 
@@ -25,17 +25,13 @@ namespace {
 
 using SimTK::Vec3;
 constexpr int kAxles = LocomotiveDescription::kAxles;
-constexpr int kWheels = LocomotiveForces::kWheels;
-constexpr int kBodies = 9;  // carbody, 2 bogies, 6 wheelsets (LocomotiveDescription order)
+constexpr int kWheels = LocomotiveMechanics::kWheels;
 
-
-/// The channels only the full model has.
+/// The channels every full-model variant has beyond the common ones.
 struct LocomotiveChannels {
   int coupler, substeps, reference_axle, redistribution;
-  int body_x, body_z, body_pitch, body_vx, body_vz, body_pitch_rate, body_ax, body_az, body_pitch_acceleration;
-  int element_force, element_extension, element_rate;
 
-  LocomotiveChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<std::vector<int>>& groups) {
+  LocomotiveChannels(ChannelLayout& l, const std::vector<std::vector<int>>& groups) {
     const int controllers = static_cast<int>(groups.size());
     l.addCoordinate(groupCoordinate("controller", "slip controller number", groups));
     redistribution = l.add({"/control/torque_redistribution", "axle", kAxles, "N*m",
@@ -46,46 +42,8 @@ struct LocomotiveChannels {
     coupler = l.add({"/coupler/force", "N", "coupler force to the trailing train, tension positive"});
     substeps = l.add({"/numerics/substeps", "1", "integration sub-steps of the step starting at this row (low-speed guard)",
                       ChannelType::Int32});
-
-    Coordinate body{"body", "rigid body (URDF link): carbody, bogies, wheelsets of axles 1…6", {}, {}};
-    for (const RigidBodyData& b : d.bodies()) body.labels.push_back(b.link);
-    const int nb = body.size();
-    l.addCoordinate(body);
-    body_x = l.add({"/bodies/x", "body", nb, "m", "body frame origin, longitudinal position (rest position + distance travelled)"});
-    body_z = l.add({"/bodies/z", "body", nb, "m", "body frame origin, height above rail"});
-    body_pitch = l.add({"/bodies/pitch", "body", nb, "rad",
-                        "rotation about +y (nose down positive); for a wheelset its spin angle (rolling forward positive)"});
-    body_vx = l.add({"/bodies/vx", "body", nb, "m/s", "body frame origin, longitudinal velocity"});
-    body_vz = l.add({"/bodies/vz", "body", nb, "m/s", "body frame origin, vertical velocity (up positive)"});
-    body_pitch_rate = l.add({"/bodies/pitch_rate", "body", nb, "rad/s",
-                             "angular velocity about +y; for a wheelset its spin speed (= /axles/omega)"});
-    body_ax = l.add({"/bodies/ax", "body", nb, "m/s^2", "body frame origin, longitudinal acceleration"});
-    body_az = l.add({"/bodies/az", "body", nb, "m/s^2", "body frame origin, vertical acceleration (up positive)"});
-    body_pitch_acceleration = l.add({"/bodies/pitch_acceleration", "body", nb, "rad/s^2",
-                                     "angular acceleration about +y (a wheelset's spin acceleration)"});
-
-    Coordinate element{"element", "suspension or traction-rod element (spring and damper in parallel), named by the model file", {}, {}};
-    for (const AxialSpringDamper& s : d.springs()) element.labels.push_back(s.name);
-    const int ne = element.size();
-    l.addCoordinate(element);
-    element_force = l.add({"/suspension/force", "element", ne, "N",
-                           "element force, static preload included: vertical elements tension positive (the springs "
-                           "carrying the weight are negative); longitudinal elements (guidance, shear, traction rods) "
-                           "positive when the lower body (wheelset, bogie) pushes the upper one (bogie, carbody) forward"});
-    element_extension = l.add({"/suspension/extension", "element", ne, "m",
-                               "deflection from the static equilibrium geometry: vertical elements lengthening positive; "
-                               "longitudinal elements the lower body forward of the upper one positive; "
-                               "force = static force + stiffness*extension + damping*extension_rate"});
-    element_rate = l.add({"/suspension/extension_rate", "element", ne, "m/s", "time derivative of /suspension/extension"});
   }
 };
-
-SimTK::MassProperties massProperties(const RigidBodyData& body) {
-  const Vec3 com(body.centre_of_mass.x, body.centre_of_mass.y, body.centre_of_mass.z);
-  const auto& I = body.inertia;
-  const SimTK::Inertia about_com(I[0], I[1], I[2], I[3], I[4], I[5]);
-  return SimTK::MassProperties(body.mass_kg, com, about_com.shiftFromMassCenter(com, body.mass_kg));
-}
 
 }  // namespace
 
@@ -99,46 +57,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   const bool constant_speed = sc.motion == MotionMode::ConstantSpeed;
   const double V0 = sc.initial_speed_m_s;
 
-  // ---- the multibody system --------------------------------------------------------------
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter(system);
-  SimTK::GeneralForceSubsystem forces(system);
-  const double slope = std::atan(sc.grade);
-  SimTK::Force::UniformGravity gravity(forces, matter, Vec3(-kGravity * std::sin(slope), 0, -kGravity * std::cos(slope)));
-  // Planar mobilizer in the x–z plane: F and M frames turned +90° about x, so the mobilizer's
-  // (x, y, θz) become ground (x, z, −θy).
-  const SimTK::Transform plane(SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis));
-  std::vector<SimTK::MobilizedBody> bodies;
-  for (const RigidBodyData& body : d.bodies()) {
-    SimTK::MobilizedBody::Planar mobod(matter.Ground(), plane, SimTK::Body::Rigid(massProperties(body)), plane);
-    mobod.setDefaultTranslation(SimTK::Vec2(body.origin.x, body.origin.z));
-    bodies.push_back(mobod);
-  }
-  const double wagons_mass = sc.train.wagons * sc.train.wagon_mass_kg;
-  SimTK::MobilizedBody::Slider train(matter.Ground(), SimTK::Transform(Vec3(0, 0, d.coupler().point.z)),
-                                     SimTK::Body::Rigid(SimTK::MassProperties(std::max(wagons_mass, 1000.0), Vec3(0),
-                                                                              SimTK::UnitInertia(1.0))),
-                                     SimTK::Transform());
-  train.setDefaultQ(d.coupler().point.x);
-
-  LocomotiveForceSettings settings;
-  settings.patch = sc.contact;
-  for (int i = 0; i < sc.friction.size(); ++i) settings.friction.push_back(sc.friction.get(i).parameters);
-  settings.friction_schedule = sc.friction_schedule;
-  settings.creep_speed_floor_m_s = sim.creep_speed_floor_m_s;
-  settings.locomotive_resistance = TrainResistance::locomotiveShare(sc.train, sc.locomotive_resistance);
-  settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
-  auto* contact = new LocomotiveForces(d, settings, bodies, train, forces);
-  SimTK::Force::Custom force_element(forces, contact);
-
-  SimTK::State state = system.realizeTopology();
-  system.realizeModel(state);
-  for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
-    bodies[i].setOneU(state, 1, V0);
-    if (i >= LocomotiveDescription::wheelsetBody(0)) bodies[i].setOneU(state, 0, -V0 / r);  // rolling: ω_y = V/r
-  }
-  train.setOneU(state, 0, V0);
-  const double train_x0 = d.coupler().point.x;
+  // ---- the multibody system: planar or spatial (model/locomotive_mechanics.h) -------------
+  const std::unique_ptr<LocomotiveMechanics> mechanics = makeLocomotiveMechanics(sc);
+  SimTK::MultibodySystem& system = mechanics->system();
+  SimTK::State& state = mechanics->state();
+  const double train_x0 = mechanics->trainStartCoordinate();
 
   // ---- traction control: locomotive, bogie or axle configuration -------------------------
   const std::unique_ptr<TractionController> control = makeTractionController(
@@ -150,7 +73,8 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   // ---- output channels ------------------------------------------------------------------
   ChannelLayout layout;
   const TractionChannels ch(layout, kAxles, sc.friction.names());
-  const LocomotiveChannels lc(layout, d, control->groups());
+  const LocomotiveChannels lc(layout, control->groups());
+  mechanics->declareChannels(layout);
   // ---- the drive: its inverters or generator follow the controller's groups ------------------
   const std::unique_ptr<TractionDrive> drive = makeTractionDrive(sc.drive, control->groups(), kAxles);
   drive->declareChannels(layout);
@@ -163,6 +87,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   sink.setAttribute("/model", "file", std::filesystem::absolute(d.path()).lexically_normal().string());
   sink.setAttribute("/model", "text", d.text());
   sink.setAttribute("/model", "urdf", d.urdfText());
+  mechanics->writeAttributes(sink);
   std::vector<double> row(layout.rowSize(), 0.0);
 
   // ---- power plant, creep targets, adhesion optimum per axle -----------------------------
@@ -181,11 +106,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   bool power_limited = false;
   std::array<double, kAxles> creep_target{}, command{}, reduction{}, redistribution{}, torque_start{}, torque_end{}, applied{};
   std::array<double, kAxles> reference_start{};
-  std::array<double, LocomotiveForces::kControllerStateSize> controller_state{};  // mirrored into the State
+  LocomotiveMechanics::ControllerState controller_state{};  // mirrored into the State
 
   const int n_q = state.getNQ(), n_u = state.getNU();
   SimTK::Vector q0(n_q), u0(n_u), qdot0(n_q), udot0(n_u);
-  const int train_q = train.getFirstQIndex(state), train_u = train.getFirstUIndex(state);
+  const int train_q = mechanics->trainQIndex(), train_u = mechanics->trainUIndex();
 
   // One evaluation of the equations of motion at (t, q, u) with the given motor torques.
   auto evaluate = [&](double t, const SimTK::Vector& q, const SimTK::Vector& u, SimTK::Vector& qdot, SimTK::Vector& udot) {
@@ -196,32 +121,18 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       state.updQ()[train_q] = train_x0 + V0 * t;
       state.updU()[train_u] = V0;
     }
-    contact->storeDriveState(state, applied, controller_state);
+    mechanics->storeDriveState(applied, controller_state);
     system.realize(state, SimTK::Stage::Acceleration);
     qdot = state.getQDot();
     udot = state.getUDot();
     if (constant_speed) { qdot[train_q] = V0; udot[train_u] = 0.0; }
   };
 
-  auto carbodySpeed = [&]() { return bodies[LocomotiveDescription::kCarbody].getBodyOriginVelocity(state)[0]; };
-  auto axleSpin = [&](int axle) { return bodies[LocomotiveDescription::wheelsetBody(axle)].getBodyAngularVelocity(state)[1]; };
+  auto carbodySpeed = [&]() { return mechanics->carbodySpeed_m_s(); };
+  auto axleSpin = [&](int axle) { return mechanics->axleSpin_rad_s(axle); };
 
-  // A state that is no longer finite, named by body and coordinate (Planar: pitch, x, z).
-  auto checkState = [&](double t) {
-    static const char* const kCoordinates[3] = {"pitch", "x", "z"};
-    for (std::size_t b = 0; b < bodies.size(); ++b)
-      for (int k = 0; k < 3; ++k) {
-        const char* kind = !std::isfinite(bodies[b].getOneQ(state, k)) ? "position"
-                           : !std::isfinite(bodies[b].getOneU(state, k)) ? "speed" : nullptr;
-        if (kind)
-          throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: " + d.bodies()[b].link + " " +
-                                kCoordinates[k] + " " + kind + " is not finite");
-      }
-    if (!std::isfinite(train.getOneQ(state, 0)) || !std::isfinite(train.getOneU(state, 0)))
-      throw SimulationError("numerical blow-up at t = " + messageNumber(t) + " s: trailing train motion is not finite");
-  };
   auto checkContact = [&](double t) {
-    const auto& wheels = contact->wheels();
+    const auto& wheels = mechanics->wheels();
     // Messages are built only on the error path: this runs every step.
     auto name = [](int w) { return "axle " + std::to_string(w / 2 + 1) + (w % 2 ? " right" : " left") + " wheel"; };
     for (int w = 0; w < kWheels; ++w) {
@@ -234,9 +145,6 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     }
   };
 
-  // First generalized speed of each body (Planar: u = (−ω_y, v_x, v_z)).
-  std::array<int, kBodies> body_u{};
-  for (int b = 0; b < kBodies; ++b) body_u[b] = static_cast<int>(bodies[b].getFirstUIndex(state));
   TrapezoidIntegral rail_energy;
 
   int substeps = 1;
@@ -248,13 +156,12 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     }
   };
   auto record = [&](double t) {
-    const auto& wheels = contact->wheels();
+    const auto& wheels = mechanics->wheels();
     const double V = carbodySpeed();
     row[ch.time] = t;
     row[ch.speed] = V;
-    row[ch.position] = bodies[0].getBodyOriginLocation(state)[0] - d.bodies()[0].origin.x;
-    row[ch.resistance] = contact->locomotiveResistance_N() + contact->trainResistance_N() +
-                         (d.totalMass_kg() + wagons_mass) * kGravity * std::sin(slope);
+    row[ch.position] = mechanics->distance_m();
+    row[ch.resistance] = mechanics->resistance_N();
     double total = 0.0;
     for (int a = 0; a < kAxles; ++a) {
       const WheelContact& left = wheels[2 * a];
@@ -275,7 +182,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       row[ch.normal_load + a] = load;
       row[ch.mu_est + a] = load > 0.0 ? force / load : 0.0;
       row[ch.mu_max + a] = optimum[a].get(0.5 * load, left.ground_speed_m_s, left.condition, sc.contact,
-                                          settings.friction[left.condition]).coefficient;
+                                          sc.friction.get(left.condition).parameters).coefficient;
       row[ch.active + a] = control_out.active[a] ? 1.0 : 0.0;
       row[ch.torque_reduction + a] = reduction[a];
     }
@@ -295,41 +202,20 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     rail_energy.add(t, rail_power);
     row[ch.rail_power] = rail_power;
     row[ch.rail_energy] = rail_energy.value();
-    // Velocities and accelerations from u and u̇ of this state (the start-of-step evaluation):
-    // Planar mobilizer, u = (−ω_y, v_x, v_z), q̇ = u.
-    const SimTK::Vector& u = state.getU();
-    row[ch.acceleration] = udot0[body_u[LocomotiveDescription::kCarbody] + 1];
-    row[lc.coupler] = contact->couplerForce_N();
+    row[ch.acceleration] = mechanics->carbodyAcceleration_m_s2(udot0);
+    row[lc.coupler] = mechanics->couplerForce_N();
     for (int c = 0; c < control->controllers(); ++c) row[lc.reference_axle + c] = control_out.reference_axle[c];
     for (int a = 0; a < kAxles; ++a) row[lc.redistribution + a] = redistribution[a];
     drive->writeChannels(row.data());
     row[lc.substeps] = substeps;
-    for (int b = 0; b < kBodies; ++b) {
-      const Vec3& p = bodies[b].getBodyOriginLocation(state);
-      const int k = body_u[b];
-      row[lc.body_x + b] = p[0];
-      row[lc.body_z + b] = p[2];
-      row[lc.body_pitch + b] = -bodies[b].getOneQ(state, 0);
-      row[lc.body_pitch_rate + b] = -u[k];
-      row[lc.body_vx + b] = u[k + 1];
-      row[lc.body_vz + b] = u[k + 2];
-      row[lc.body_pitch_acceleration + b] = -udot0[k];
-      row[lc.body_ax + b] = udot0[k + 1];
-      row[lc.body_az + b] = udot0[k + 2];
-    }
-    const std::vector<ElementReading>& elements = contact->elementReadings();
-    for (std::size_t e = 0; e < elements.size(); ++e) {
-      row[lc.element_force + e] = elements[e].force_N;
-      row[lc.element_extension + e] = elements[e].extension_m;
-      row[lc.element_rate + e] = elements[e].extension_rate_m_s;
-    }
+    mechanics->writeChannels(row.data(), udot0);
     sink.appendRow(row.data());
   };
 
   // Steps whose creep dynamics are too stiff for one explicit step are split (cf. the
   // single-wheelset model): λ = Σ_wheels |dF/ds|·(r²/J + 1/m)/max(|V|, floor) per axle.
   auto substepsNeeded = [&](double t) {
-    const auto& wheels = contact->wheels();
+    const auto& wheels = mechanics->wheels();
     double worst = 0.0;
     for (int a = 0; a < kAxles; ++a) {
       const double V = std::max(std::fabs(wheels[2 * a].ground_speed_m_s), sim.creep_speed_floor_m_s);
@@ -357,11 +243,12 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     state.updQ() = q0 + (0.5 * hs) * (qdot0 + qdot1);
     state.updU() = u0 + (0.5 * hs) * (udot0 + udot1);
     state.setTime(t + hs);
+    mechanics->finishStep();
   };
 
   for (long long n = 0; n <= steps; ++n) {
     const double t = n * h;
-    checkState(t);
+    mechanics->checkState(t);
     // Evaluate at the start of the step with the torques applied there: the row's signals.
     for (int a = 0; a < kAxles; ++a) torque_start[a] = drive->axleTorque_Nm(a);
     applied = torque_start;
@@ -378,7 +265,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       in.reference_torque_Nm = plant.referenceTorque();
       in.speed_floor_m_s = sim.creep_speed_floor_m_s;
       for (int a = 0; a < kAxles; ++a) {
-        creep_target[a] = targets[a].at(V, contact->wheels()[2 * a].condition);
+        creep_target[a] = targets[a].at(V, mechanics->wheels()[2 * a].condition);
         in.creep_target[a] = creep_target[a];
         in.wheel_speed_m_s[a] = axleSpin(a) * r;
       }

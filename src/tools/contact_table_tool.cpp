@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
         "wheel_roll_curv_1pm,gap_mm,hertz_a_mm,hertz_b_mm,kalker_c11,kalker_c22,kalker_c23\n";
     for (const ContactState& s : rows) {
       for (int side = 0; side < 2; ++side) {
-        const WheelContact& w = side == 0 ? s.left : s.right;
+        const WheelContactPoints& w = side == 0 ? s.left : s.right;
         for (int k = 0; k < 2; ++k) {
           const ContactPoint& p = k == 0 ? w.first : w.second;
           if (!p.present) continue;

@@ -1,0 +1,164 @@
+// locosim — force subsystem of the spatial locomotive (see spatial_forces.h).
+#include "model/spatial_forces.h"
+
+#include <cmath>
+
+#include "contact/polach.h"
+#include "core/units.h"
+
+namespace locosim {
+namespace {
+
+using SimTK::SpatialVec;
+using SimTK::Vec3;
+
+/// Adds force F (ground frame) acting at offset r from the body origin (ground frame).
+inline void addForce(SimTK::Vector_<SpatialVec>& forces, SimTK::MobilizedBodyIndex index, const Vec3& r, const Vec3& F) {
+  SpatialVec& f = forces[index];
+  f[0] += r % F;
+  f[1] += F;
+}
+
+}  // namespace
+
+SpatialForces::SpatialForces(const LocomotiveDescription& description, SpatialForceSettings settings,
+                             std::shared_ptr<const TrackDesign> track, std::shared_ptr<const WheelsetContactTable> table,
+                             std::vector<SimTK::MobilizedBody> bodies, SimTK::MobilizedBody train,
+                             SimTK::GeneralForceSubsystem& subsystem)
+    : description_(description),
+      settings_(std::move(settings)),
+      track_(std::move(track)),
+      table_(std::move(table)),
+      bodies_(std::move(bodies)),
+      train_(train),
+      subsystem_(subsystem) {
+  const auto& data = description.bodies();
+  elements_ = spatialSuspensionElements(description);
+  readings_.resize(elements_.size());
+  const Point3& coupler = description.coupler().point, &carbody = data[LocomotiveDescription::kCarbody].origin;
+  coupler_station_ = Vec3(coupler.x - carbody.x, coupler.y - carbody.y, coupler.z - carbody.z);
+  // Static wheel loads: the primary preloads plus the wheelset's own weight, split per wheel;
+  // each wheel's vertical offset makes its contact carry that load at the rest geometry.
+  for (int i = 0; i < kAxles; ++i) {
+    const int body = LocomotiveDescription::wheelsetBody(i);
+    double axle = data[body].mass_kg * kGravity;
+    for (const AxialSpringDamper& s : description.springs())
+      if (s.body_b == body && s.axis == AxialSpringDamper::Axis::Z) axle -= s.preload_N;
+    static_load_[2 * i] = static_load_[2 * i + 1] = axle / 2.0;
+    contact_settings_[i] = settings_.contact;
+    for (int side = 0; side < 2; ++side)
+      contact_settings_[i].vertical_offset_m[side] = staticOffset(*table_, side, axle / 2.0, data[body].origin.z);
+  }
+  for (int i = 0; i < kAxles; ++i)
+    followers_[i] = TrackFollower(*track_, settings_.start_chainage_m + data[LocomotiveDescription::wheelsetBody(i)].origin.x);
+  followers_[kAxles] = TrackFollower(*track_, settings_.start_chainage_m + coupler.x);
+  followers_[kAxles + 1] = TrackFollower(*track_, settings_.start_chainage_m + carbody.x);
+}
+
+void SpatialForces::realizeTopology(SimTK::State& state) const {
+  const int size = kAxles + LocomotiveMechanics::kControllerStateSize;
+  drive_state_ = subsystem_.allocateDiscreteVariable(state, SimTK::Stage::Dynamics,
+                                                     new SimTK::Value<SimTK::Vector>(SimTK::Vector(size, 0.0)));
+}
+
+void SpatialForces::storeDriveState(SimTK::State& state, const LocomotiveMechanics::AxleTorques& torque,
+                                    const LocomotiveMechanics::ControllerState& controller_state) const {
+  SimTK::Vector& stored = SimTK::Value<SimTK::Vector>::updDowncast(subsystem_.updDiscreteVariable(state, drive_state_)).upd();
+  for (int i = 0; i < kAxles; ++i) stored[i] = torque[i];
+  for (int i = 0; i < LocomotiveMechanics::kControllerStateSize; ++i) stored[kAxles + i] = controller_state[i];
+}
+
+void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& forces, SimTK::Vector_<Vec3>&,
+                              SimTK::Vector&) const {
+  const int n = static_cast<int>(bodies_.size());
+  std::array<SimTK::Transform, 9> X;
+  std::array<Vec3, 9> w, v;
+  for (int i = 0; i < n; ++i) {
+    X[i] = bodies_[i].getBodyTransform(state);
+    w[i] = bodies_[i].getBodyAngularVelocity(state);
+    v[i] = bodies_[i].getBodyOriginVelocity(state);
+  }
+  // Suspension, traction rods, bump stops, dampers: each in equilibrium by itself.
+  for (std::size_t i = 0; i < elements_.size(); ++i) {
+    const AxialSpringDamperElement& s = elements_[i].element;
+    const ElementWrenches e = axialSpringDamperWrenches(s, {X[s.body_a], w[s.body_a], v[s.body_a]},
+                                                        {X[s.body_b], w[s.body_b], v[s.body_b]});
+    forces[bodies_[s.body_a].getMobilizedBodyIndex()] += e.on_a;
+    forces[bodies_[s.body_b].getMobilizedBodyIndex()] += e.on_b;
+    readings_[i] = elementReading(s, e);
+  }
+  // Wheel–rail contact of each wheelset at its own place on the track; motors.
+  const double t = state.getTime();
+  const SimTK::Vector& torque =
+      SimTK::Value<SimTK::Vector>::downcast(subsystem_.getDiscreteVariable(state, drive_state_)).get();
+  const double floor = settings_.contact.creep_speed_floor_m_s;
+  for (int axle = 0; axle < kAxles; ++axle) {
+    const int body = LocomotiveDescription::wheelsetBody(axle);
+    const SimTK::MobilizedBodyIndex index = bodies_[body].getMobilizedBodyIndex();
+    const TrackFrame& frame = followers_[axle].follow(X[body].p());
+    const double position = followers_[axle].chainage_m() - settings_.friction_position_offset_m;
+    const int condition = settings_.friction_schedule.conditionAt(t, position);
+    const PolachFriction& friction = settings_.friction[condition];
+    const WheelsetMotion motion{X[body].p(), X[body].R(), v[body], w[body]};
+    WheelsetContactResult& c = contacts_[axle];
+    c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction});
+    forces[index] += SpatialVec(c.moment_about_centre, c.force);
+    const double ground_speed = ~v[body] * toSimTK(frame.tangent());
+    for (int side = 0; side < 2; ++side) {
+      const WheelRailResult& wheel = c.wheels[side];
+      const ContactPointResult& p = wheel.points[0];
+      const double V = std::max(std::fabs(ground_speed), floor);
+      const double creep = -p.creepage_x;
+      // Local creep slope for the step-size guard: the longitudinal law at this patch.
+      const ContactPatch patch{std::max(p.semi_axis_a_m, 1e-4), std::max(p.semi_axis_b_m, 1e-4),
+                               settings_.contact.shear_modulus_Pa,
+                               description_.contact().patch.kalker_c11};
+      const double ds = 1e-4 + 1e-3 * std::fabs(creep);
+      const double F1 = polachCreepForce(wheel.Q_N, creep, creep * V, patch, friction);
+      const double F2 = polachCreepForce(wheel.Q_N, creep + ds, (creep + ds) * V, patch, friction);
+      wheels_[2 * axle + side] =
+          WheelContact{wheel.Q_N, creep, creep * V, wheel.longitudinal_N, ground_speed, std::fabs(F2 - F1) / ds, condition};
+    }
+    // Motor torque about the axle; reaction through the nose (or the frame) on the bogie.
+    const double T = torque[axle];
+    const Vec3 axle_axis = X[body].R().y().asVec3();
+    forces[index][0] += T * axle_axis;
+    const int bogie = LocomotiveDescription::bogieBody(description_.bogieOfAxle(axle));
+    const SimTK::MobilizedBodyIndex bogie_index = bodies_[bogie].getMobilizedBodyIndex();
+    const double nose = description_.motors()[axle].nose_x_m;
+    if (nose != 0.0) {
+      const Vec3 up = X[bogie].R().z().asVec3();
+      const double F_nose = T / nose;
+      addForce(forces, index, Vec3(0), -F_nose * up);
+      const Vec3 nose_point = X[body].p() + X[bogie].R() * Vec3(nose, 0, 0);
+      addForce(forces, bogie_index, nose_point - X[bogie].p(), F_nose * up);
+    } else {
+      forces[bogie_index][0] -= T * axle_axis;
+    }
+  }
+  // Coupler at its height to the trailing train, along the track at the coupler (tension positive).
+  const int carbody = LocomotiveDescription::kCarbody;
+  const SimTK::MobilizedBodyIndex carbody_index = bodies_[carbody].getMobilizedBodyIndex();
+  const Vec3 rc = X[carbody].R() * coupler_station_;
+  TrackFollower& coupler_follower = followers_[kAxles];
+  const Vec3 tangent = toSimTK(coupler_follower.follow(X[carbody].p() + rc).tangent());
+  const double train_s = train_.getOneQ(state, 0);
+  const double gap = coupler_follower.chainage_m() - train_s;
+  const double gap_rate = ~(v[carbody] + w[carbody] % rc) * tangent - train_.getOneU(state, 0);
+  const CouplerData& coupler = description_.coupler();
+  coupler_force_ = coupler.stiffness_N_per_m * gap + coupler.damping_Ns_per_m * gap_rate;
+  addForce(forces, carbody_index, rc, -coupler_force_ * tangent);
+  const SimTK::MobilizedBodyIndex train_index = train_.getMobilizedBodyIndex();
+  forces[train_index][1] += Vec3(coupler_force_, 0, 0);
+  // Running resistances: the locomotive's at rail level under the carbody centre, along the
+  // track there; the train's on its body, with its weight's component along the gradient.
+  const Vec3 carbody_tangent = toSimTK(followers_[kAxles + 1].follow(X[carbody].p()).tangent());
+  locomotive_resistance_ = settings_.locomotive_resistance.propulsion(~v[carbody] * carbody_tangent);
+  addForce(forces, carbody_index, Vec3(0), -locomotive_resistance_ * carbody_tangent);
+  train_resistance_ = settings_.train_resistance.propulsion(train_.getOneU(state, 0));
+  const double g = track_->gradient(std::clamp(train_s, 0.0, track_->length()));
+  train_weight_ = settings_.train_mass_kg * kGravity * g / std::sqrt(1.0 + g * g);
+  forces[train_index][1] += Vec3(-train_resistance_ - train_weight_, 0, 0);
+}
+
+}  // namespace locosim
