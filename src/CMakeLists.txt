@@ -9,6 +9,9 @@ add_library(locosim_lib STATIC
   contact/contact_table.cpp
   contact/hertz_contact.cpp
   contact/kalker_coefficients.cpp
+  contact/wheelset_contact_table.cpp
+  contact/wheelset_rail_contact.cpp
+  model/free_wheelset_simulation.cpp
   control/creep_target.cpp
   control/pi_slip_controller.cpp
   control/reference_axle_detector.cpp
@@ -102,3 +105,8 @@ target_compile_definitions(locosim PRIVATE LOCOSIM_SCRIPTS_DIR="${PROJECT_SOURCE
 # (docs/wheel_rail_contact.md).
 add_executable(locosim_contact_table tools/contact_table_tool.cpp)
 target_link_libraries(locosim_contact_table PRIVATE locosim_lib CLI11::CLI11)
+
+# Free wheelset tool: one wheelset's kinematic oscillation against Klingel's wavelength
+# (docs/wheel_rail_contact.md).
+add_executable(locosim_free_wheelset tools/free_wheelset_tool.cpp)
+target_link_libraries(locosim_free_wheelset PRIVATE locosim_lib CLI11::CLI11)

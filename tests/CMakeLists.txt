@@ -13,6 +13,9 @@ add_executable(locosim_tests
   contact/wheel_rail_profile_test.cpp
   contact/contact_table_test.cpp
   contact/hertz_contact_test.cpp
+  contact/wheelset_contact_table_test.cpp
+  contact/wheelset_rail_contact_test.cpp
+  contact/free_wheelset_oscillation_test.cpp
   control/pi_slip_controller_test.cpp
   control/creep_target_test.cpp
   control/traction_controller_test.cpp

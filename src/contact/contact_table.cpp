@@ -16,6 +16,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxRollRad = 0.06;   // bracket of the roll search (Δr up to ±45 mm)
 constexpr int kBisections = 200;       // stops earlier once the bracket no longer shrinks
+constexpr double kWarmBracketRad = 2e-5;  // first warm-start bracket half-width (≈ 0.03 mm of Δr)
 }  // namespace
 
 // The minimum-gap search of one wheel at one (y, roll) with the axle at height 0: `gap` is
@@ -69,6 +70,14 @@ ContactGeometry::ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail,
   const double v_g = 0.5 * (lo + hi);
   const double y_local = std::cos(a) * v_g - std::sin(a) * rail_.z(v_g);
   rail_origin_y_ = 0.5 * geometry_.track_gauge_m - y_local;
+  for (double u : wheel_.knots()) wheel_knot_points_.push_back(wheel_.at(u));
+  for (int side : {+1, -1}) {
+    double y0, z0, dy0, dz0, y1, z1, dy1, dz1;
+    railTrackPoint(side, rail_.yMin(), &y0, &z0, &dy0, &dz0);
+    railTrackPoint(side, rail_.yMax(), &y1, &z1, &dy1, &dz1);
+    rail_track_y_min_[side > 0 ? 0 : 1] = std::min(y0, y1);
+    rail_track_y_max_[side > 0 ? 0 : 1] = std::max(y0, y1);
+  }
 }
 
 void ContactGeometry::railTrackPoint(int side, double v, double* y, double* z, double* dy,
@@ -85,10 +94,8 @@ void ContactGeometry::railTrackPoint(int side, double v, double* y, double* z, d
 // Rail height at track lateral position Y (Newton on the rail's parameter); NaN outside the
 // rail table. Returns dz/dY and the rail profile coordinate through the pointers.
 double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, double* v_out) const {
-  double y0, z0, dy0, dz0, y1, z1, dy1, dz1;
-  railTrackPoint(side, rail_.yMin(), &y0, &z0, &dy0, &dz0);
-  railTrackPoint(side, rail_.yMax(), &y1, &z1, &dy1, &dz1);
-  if (track_y < std::min(y0, y1) || track_y > std::max(y0, y1)) {
+  const int index = side > 0 ? 0 : 1;
+  if (track_y < rail_track_y_min_[index] || track_y > rail_track_y_max_[index]) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   double v = side * (track_y - side * rail_origin_y_) / std::cos(geometry_.rail_inclination_rad);
@@ -106,27 +113,48 @@ double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, do
   return z;
 }
 
+double ContactGeometry::wheelGap(int side, double y, double c, double s, double u,
+                                 const WheelRailProfile::Point& w, double* dgap) const {
+  const double ys = side * (geometry_.tapingLineHalfSpacing() + u);
+  const double zs = -geometry_.nominal_rolling_radius_m + w.z_m;
+  const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
+  double dzr = 0.0;
+  const double zr = railHeightAt(side, Y, &dzr, nullptr);
+  if (std::isnan(zr)) return kInf;
+  if (dgap) {
+    const double dY = c * side - s * w.slope, dZ = s * side + c * w.slope;
+    *dgap = dZ - dzr * dY;
+  }
+  return Z - zr;
+}
+
+double ContactGeometry::localMinimum(int side, double y, double roll, double seed_u, double* u_out) const {
+  const double c = std::cos(roll), s = std::sin(roll);
+  auto dgap = [&](double u) {
+    double d = std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(wheelGap(side, y, c, s, u, wheel_.at(u), &d))) return std::numeric_limits<double>::quiet_NaN();
+    return d;
+  };
+  for (double half = 2e-4; half <= 4e-3; half *= 2.0) {
+    double lo = std::max(wheel_.yMin(), seed_u - half), hi = std::min(wheel_.yMax(), seed_u + half);
+    if (!(dgap(lo) < 0.0 && dgap(hi) > 0.0)) continue;
+    while (hi - lo > 1e-11) {
+      const double mid = 0.5 * (lo + hi);
+      (dgap(mid) < 0.0 ? lo : hi) = mid;
+    }
+    *u_out = 0.5 * (lo + hi);
+    return wheelGap(side, y, c, s, *u_out, wheel_.at(*u_out), nullptr);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 ContactGeometry::Search ContactGeometry::searchSide(int side, double y, double roll) const {
-  const double B = geometry_.tapingLineHalfSpacing();
-  const double r0 = geometry_.nominal_rolling_radius_m;
   const double c = std::cos(roll), s = std::sin(roll);
   // Gap at wheel coordinate u (axle at height 0) and its derivative.
-  auto gap = [&](double u, double* dgap) {
-    const WheelRailProfile::Point w = wheel_.at(u);
-    const double ys = side * (B + u), zs = -r0 + w.z_m;
-    const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
-    double dzr = 0.0;
-    const double zr = railHeightAt(side, Y, &dzr, nullptr);
-    if (std::isnan(zr)) return kInf;
-    if (dgap) {
-      const double dY = c * side - s * w.slope, dZ = s * side + c * w.slope;
-      *dgap = dZ - dzr * dY;
-    }
-    return Z - zr;
-  };
+  auto gap = [&](double u, double* dgap) { return wheelGap(side, y, c, s, u, wheel_.at(u), dgap); };
   const auto& k = wheel_.knots();
   std::vector<double> g(k.size());
-  for (std::size_t i = 0; i < k.size(); ++i) g[i] = gap(k[i], nullptr);
+  for (std::size_t i = 0; i < k.size(); ++i) g[i] = wheelGap(side, y, c, s, k[i], wheel_knot_points_[i], nullptr);
   auto refine = [&](std::size_t i, double* u_out) {
     double lo = k[i == 0 ? 0 : i - 1], hi = k[std::min(i + 1, k.size() - 1)];
     double dlo = 0.0, dhi = 0.0;
@@ -184,7 +212,11 @@ ContactPoint ContactGeometry::describe(int side, double y, double roll, double h
   return p;
 }
 
-ContactState ContactGeometry::solve(double y) const {
+ContactState ContactGeometry::solve(double y) const { return solveFrom(y, nullptr); }
+
+ContactState ContactGeometry::solve(double y, const ContactState& nearby) const { return solveFrom(y, &nearby); }
+
+ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) const {
   auto fail = [&](const std::string& why) {
     std::ostringstream msg;
     msg << "contact geometry (" << wheel_.name() << " on " << rail_.name() << ") at y = "
@@ -200,12 +232,56 @@ ContactState ContactGeometry::solve(double y) const {
   };
   Search L, R;
   double roll = 0.0;
-  if (geometry_.rigid_roll) {
+  const double roll_guess = nearby ? nearby->roll_rad : std::numeric_limits<double>::quiet_NaN();
+  bool followed = false;
+  if (geometry_.rigid_roll && nearby && nearby->left.first.present && nearby->right.first.present) {
+    // Follow both first contact points from the nearby state: the root of the local-minimum
+    // height difference by the secant method, then the full search at that roll must find the
+    // same two points and a zero height difference (else the contact has jumped).
+    double ul = nearby->left.first.wheel_profile_y_m, ur = nearby->right.first.wheel_profile_y_m;
+    auto local = [&](double r) {
+      return -localMinimum(+1, y, r, ul, &ul) + localMinimum(-1, y, r, ur, &ur);
+    };
+    double r0 = nearby->roll_rad, r1 = r0 + 1e-6;
+    double f0 = local(r0), f1 = local(r1);
+    for (int it = 0; it < 40 && std::isfinite(f0) && std::isfinite(f1) && f1 != f0; ++it) {
+      const double r2 = r1 - f1 * (r1 - r0) / (f1 - f0);
+      r0 = r1;
+      f0 = f1;
+      r1 = r2;
+      f1 = local(r1);
+      if (std::abs(f1) < 1e-14 || std::abs(r1 - r0) < 1e-16) break;
+    }
+    if (std::isfinite(f1) && std::abs(r1) < kMaxRollRad) {
+      const double full = heights(r1, &L, &R);
+      followed = std::abs(full) < 1e-13 && std::abs(L.u1 - ul) < 1e-6 && std::abs(R.u1 - ur) < 1e-6;
+      if (followed) roll = r1;
+    }
+  }
+  if (geometry_.rigid_roll && !followed) {
     // F(roll) = h_left − h_right decreases with roll (rolling lifts the left wheel); it is
     // continuous but kinked where the contact jumps: regula falsi with the Illinois
     // modification keeps the bracket and converges superlinearly on the smooth pieces.
     double a = -kMaxRollRad, b = kMaxRollRad;
-    double fa = heights(a, &L, &R), fb = heights(b, &L, &R);
+    double fa = 0.0, fb = 0.0;
+    bool bracketed = false;
+    if (std::isfinite(roll_guess) && std::abs(roll_guess) < kMaxRollRad) {
+      // Warm start: a bracket of ±kWarmBracketRad around the guess, widened fourfold until
+      // F changes sign across it (F decreases with roll).
+      for (double half = kWarmBracketRad; half < kMaxRollRad && !bracketed; half *= 4.0) {
+        a = std::max(-kMaxRollRad, roll_guess - half);
+        b = std::min(kMaxRollRad, roll_guess + half);
+        fa = heights(a, &L, &R);
+        fb = heights(b, &L, &R);
+        bracketed = fa > 0.0 && fb < 0.0;
+      }
+    }
+    if (!bracketed) {
+      a = -kMaxRollRad;
+      b = kMaxRollRad;
+      fa = heights(a, &L, &R);
+      fb = heights(b, &L, &R);
+    }
     if (!(fa > 0.0 && fb < 0.0)) fail("no roll angle within ±0.06 rad lets both wheels touch");
     int retained = 0;
     roll = 0.5 * (a + b);
@@ -228,7 +304,7 @@ ContactState ContactGeometry::solve(double y) const {
       }
     }
   }
-  heights(roll, &L, &R);
+  if (!followed) heights(roll, &L, &R);
   if (L.at_edge || R.at_edge) fail("the contact lies on the edge of the wheel profile table");
   ContactState st;
   st.lateral_displacement_m = y;

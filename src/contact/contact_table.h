@@ -72,6 +72,12 @@ class ContactGeometry {
   /// The rigid contact at lateral displacement y (throws SimulationError if no contact exists
   /// inside the profiles' ranges).
   ContactState solve(double lateral_displacement_m) const;
+  /// The same contact, warm-started from the contact at a nearby y (a table's previous
+  /// entry): the roll is first found by following each wheel's contact point from `nearby`
+  /// (local minima only, no scan of the wheel), then checked by the full search at that roll;
+  /// where the contact has jumped, the bracketed search runs from around `nearby`'s roll. The
+  /// root is unique, so the result is solve()'s to the search's tolerance.
+  ContactState solve(double lateral_displacement_m, const ContactState& nearby) const;
 
   /// solve() from y_min to y_max in steps of `step` (both ends included).
   std::vector<ContactState> table(double y_min_m, double y_max_m, double step_m) const;
@@ -85,6 +91,13 @@ class ContactGeometry {
  private:
   struct Search;
   Search searchSide(int side, double y, double roll) const;
+  ContactState solveFrom(double y, const ContactState* nearby) const;
+  /// Gap of one wheel at wheel coordinate u (wheel profile point w there), axle at height 0,
+  /// roll with cosine c and sine s; its derivative along u through `dgap` if not null.
+  double wheelGap(int side, double y, double c, double s, double u, const WheelRailProfile::Point& w,
+                  double* dgap) const;
+  /// The local minimum of the gap nearest `seed_u` (bisection on the derivative), or NaN.
+  double localMinimum(int side, double y, double roll, double seed_u, double* u_out) const;
   double railHeightAt(int side, double track_y, double* dz_dy, double* v_out) const;
   void railTrackPoint(int side, double v, double* y, double* z, double* dy, double* dz) const;
   ContactPoint describe(int side, double y, double roll, double height, double u, double gap) const;
@@ -92,6 +105,8 @@ class ContactGeometry {
   WheelRailProfile wheel_, rail_;
   WheelsetTrackGeometry geometry_;
   double rail_origin_y_ = 0.0, rail_origin_z_ = 0.0;
+  std::vector<WheelRailProfile::Point> wheel_knot_points_;  // the wheel spline at its knots
+  double rail_track_y_min_[2] = {0.0, 0.0}, rail_track_y_max_[2] = {0.0, 0.0};  // [left, right]
 };
 
 /// Equivalent conicity at amplitude ŷ by harmonic linearisation of Δr(y): for y = ŷ·sin θ,

@@ -1,0 +1,206 @@
+// locosim — the forces of the two rails on one moving wheelset (docs/wheel_rail_contact.md,
+// "Contact forces of a moving wheelset").
+#include "contact/wheelset_rail_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "contact/polach_combined.h"
+#include "core/errors.h"
+
+namespace locosim {
+
+namespace {
+
+using SimTK::Vec3;
+
+Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+
+// Rates per metre of y of the table quantities the vertical gap depends on, on the
+// segment that holds y (the table is linear there): axle height, roll, and each point's gap
+// (0 where lookup() takes the nearer entry's point instead of blending).
+struct TableSlopes {
+  double height = 0.0, roll = 0.0;
+  std::array<std::array<double, 2>, 2> gap{};
+};
+
+TableSlopes slopesAt(const WheelsetContactTable& table, double y) {
+  const auto& e = table.entries();
+  const double step = table.step_m();
+  const double x = (y + table.halfRange_m()) / step;
+  const std::size_t i =
+      static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, static_cast<double>(e.size() - 2)));
+  const TableEntry& p = e[i];
+  const TableEntry& q = e[i + 1];
+  TableSlopes s;
+  s.height = (q.axle_height_m - p.axle_height_m) / step;
+  s.roll = (q.roll_rad - p.roll_rad) / step;
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < 2; ++k) {
+      const TableContactPoint& a = p.points[side][k];
+      const TableContactPoint& b = q.points[side][k];
+      if (a.present && b.present && std::abs(a.wheel_profile_y_m - b.wheel_profile_y_m) < 1e-3) {
+        s.gap[side][k] = (b.gap_m - a.gap_m) / step;
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const TrackFrame& frame,
+                                          const WheelsetContactTable& table,
+                                          const WheelsetContactSettings& settings,
+                                          const std::array<PolachFriction, 2>& friction) {
+  const Vec3 t = toVec3(frame.tangent()), l = toVec3(frame.lateral()), n = toVec3(frame.normal());
+  const Vec3 origin = toVec3(frame.position);
+  const Vec3 centre = motion.position;
+  const Vec3& v = motion.velocity;
+  const Vec3& w = motion.angular_velocity;
+  const Vec3 e_axle = motion.rotation.y();
+
+  WheelsetContactResult out;
+  const Vec3 d = centre - origin;
+  const double y = SimTK::dot(d, l);
+  out.lateral_displacement_m = y;
+  out.height_m = SimTK::dot(d, n);
+  out.roll_rad = std::asin(std::clamp(SimTK::dot(e_axle, n), -1.0, 1.0));
+  out.yaw_rad = std::atan2(-SimTK::dot(e_axle, t), SimTK::dot(e_axle, l));
+
+  TableEntry entry;
+  if (!table.lookup(y, entry)) {
+    std::ostringstream msg;
+    msg << "wheelset beyond the contact table (|y| = " << std::abs(y) * 1e3 << " mm > "
+        << table.halfRange_m() * 1e3 << " mm): flange climb or derailment";
+    throw SimulationError(msg.str());
+  }
+  const TableSlopes slope = slopesAt(table, y);
+
+  // Rates relative to the track: the frame turns at angular_rate_per_m per metre travelled.
+  const Vec3 frame_rate = toVec3(frame.angular_rate_per_m) * SimTK::dot(v, t);
+  const double roll_rate = SimTK::dot(w - frame_rate, t);
+  const double height_rate = SimTK::dot(v, n) - y * SimTK::dot(frame_rate, t);
+  const double lateral_rate = SimTK::dot(v, l);
+
+  // Downwards in the wheel's plane: −n without its component along the axle.
+  Vec3 down = -n - SimTK::dot(-n, e_axle) * e_axle;
+  down = down / down.norm();
+
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;  // + left
+    WheelRailResult& wheel = out.wheels[side];
+    for (int k = 0; k < 2; ++k) {
+      const TableContactPoint& tp = entry.points[side][k];
+      if (!tp.present) continue;
+      ContactPointResult& r = wheel.points[k];
+      const double a_off = tp.axle_offset_m;
+      const double gap = (out.height_m - entry.axle_height_m) + (out.roll_rad - entry.roll_rad) * a_off + tp.gap_m;
+      const double gap_rate = height_rate + roll_rate * a_off +
+                              lateral_rate * (-slope.height - slope.roll * a_off + slope.gap[side][k]);
+      const double penetration = settings.vertical_offset_m[side] - gap;
+      const double cos_angle = std::cos(tp.contact_angle_rad), sin_angle = std::sin(tp.contact_angle_rad);
+      r.contact_angle_rad = tp.contact_angle_rad;
+      r.rolling_radius_m = tp.rolling_radius_m;
+      r.penetration_m = penetration;
+      r.wheel_profile_y_m = tp.wheel_profile_y_m;
+      r.rail_profile_y_m = tp.rail_profile_y_m;
+      r.track_y_m = tp.track_y_m;
+      r.point = centre + a_off * e_axle + tp.rolling_radius_m * down;
+      if (!(penetration > 0.0)) continue;
+      const double approach = penetration * cos_angle;
+      const double approach_rate = -gap_rate * cos_angle;
+      const double N = std::max(0.0, tp.hertz_constant * std::pow(approach, 1.5) +
+                                         settings.damping_Ns_per_m * approach_rate);
+      r.active = true;
+      r.normal_force_N = N;
+      // Contact frame: the normal tilted by the contact angle towards the wheelset centre.
+      const Vec3 nc = cos_angle * n - sign * sin_angle * l;
+      Vec3 xc = SimTK::cross(e_axle, nc);
+      xc = xc / xc.norm();
+      const Vec3 yc = SimTK::cross(nc, xc);
+      const Vec3 v_point = v + SimTK::cross(w, r.point - centre);  // the rail is at rest
+      const double V = std::max(std::abs(SimTK::dot(v, xc)), settings.creep_speed_floor_m_s);
+      r.creepage_x = SimTK::dot(v_point, xc) / V;
+      r.creepage_y = SimTK::dot(v_point, yc) / V;
+      r.spin_per_m = SimTK::dot(w, nc) / V;
+      WheelsetContactTable::semiAxesAt(tp, table.referenceLoad_N(), N, r.semi_axis_a_m, r.semi_axis_b_m);
+      double Fx = 0.0, Fy = 0.0;
+      if (N > 0.0) {
+        CombinedCreepInput in;
+        in.normal_load_N = N;
+        in.creepage_x = r.creepage_x;
+        in.creepage_y = r.creepage_y;
+        in.spin_per_m = r.spin_per_m;
+        in.rolling_speed_m_s = V;
+        in.semi_axis_a_m = r.semi_axis_a_m;
+        in.semi_axis_b_m = r.semi_axis_b_m;
+        in.shear_modulus_Pa = settings.shear_modulus_Pa;
+        in.kalker_c11 = tp.kalker.c11;
+        in.kalker_c22 = tp.kalker.c22;
+        in.kalker_c23 = tp.kalker.c23;
+        in.friction = friction[side];
+        const CombinedCreepForce f = polachCombinedCreepForce(in);
+        Fx = f.force_x_N;
+        Fy = f.force_y_N;
+        r.friction_coefficient = f.friction_coefficient;
+        r.slip_velocity_m_s = f.slip_velocity_m_s;
+        r.utilisation = f.utilisation;
+      }
+      r.force_x_N = Fx;
+      r.force_y_N = Fy;
+      r.force = Fx * xc + Fy * yc + N * nc;
+      wheel.force += r.force;
+      wheel.moment_about_centre += SimTK::cross(r.point - centre, r.force);
+      wheel.wear_number_N += std::abs(Fx * r.creepage_x + Fy * r.creepage_y);
+    }
+    wheel.Q_N = SimTK::dot(wheel.force, n);
+    wheel.Y_N = -sign * SimTK::dot(wheel.force, l);
+    wheel.longitudinal_N = SimTK::dot(wheel.force, t);
+    out.force += wheel.force;
+    out.moment_about_centre += wheel.moment_about_centre;
+  }
+  return out;
+}
+
+double staticOffset(const WheelsetContactTable& table, int side, double static_load_N, double centre_height_m) {
+  if (side != 0 && side != 1) {
+    throw ConfigError("staticOffset: side " + std::to_string(side) + "; expected 0 (left) or 1 (right)");
+  }
+  if (!(static_load_N > 0.0)) {
+    std::ostringstream msg;
+    msg << "staticOffset: static load " << static_load_N << " N; expected a positive load";
+    throw ConfigError(msg.str());
+  }
+  TableEntry e;
+  table.lookup(0.0, e);
+  // Vertical load carried at offset o: Σ K·(δv·cos δ)^1.5·cos δ over the points, δv = o − gap.
+  auto load = [&](double offset) {
+    double q = 0.0;
+    for (const TableContactPoint& p : e.points[side]) {
+      if (!p.present) continue;
+      const double gap = (centre_height_m - e.axle_height_m) + (0.0 - e.roll_rad) * p.axle_offset_m + p.gap_m;
+      const double pen = offset - gap;
+      if (pen <= 0.0) continue;
+      const double c = std::cos(p.contact_angle_rad);
+      q += p.hertz_constant * std::pow(pen * c, 1.5) * c;
+    }
+    return q;
+  };
+  // Bracket: from the first touching offset upwards, doubling.
+  double lo = centre_height_m - e.axle_height_m + e.points[side][0].gap_m - e.roll_rad * e.points[side][0].axle_offset_m;
+  double span = 1e-5;
+  while (load(lo + span) < static_load_N) {
+    span *= 2.0;
+    if (span > 1.0) throw SimulationError("staticOffset: no offset below 1 m carries the load");
+  }
+  double hi = lo + span;
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (load(mid) < static_load_N ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace locosim
