@@ -75,9 +75,42 @@ ContactGeometry::ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail,
     double y0, z0, dy0, dz0, y1, z1, dy1, dz1;
     railTrackPoint(side, rail_.yMin(), &y0, &z0, &dy0, &dz0);
     railTrackPoint(side, rail_.yMax(), &y1, &z1, &dy1, &dz1);
-    rail_track_y_min_[side > 0 ? 0 : 1] = std::min(y0, y1);
-    rail_track_y_max_[side > 0 ? 0 : 1] = std::max(y0, y1);
+    const int index = side > 0 ? 0 : 1;
+    rail_track_y_min_[index] = std::min(y0, y1);
+    rail_track_y_max_[index] = std::max(y0, y1);
+    // Rail height bound per bin: the maximum of the rail's points at its knots and midpoints
+    // (0.05 mm apart, where the spline deviates from its chords by < κ·h²/8 ≈ 3·10⁻⁸ m on the
+    // R13 corner) over the bin and both neighbours, plus 1 µm.
+    const auto bins = static_cast<std::size_t>(
+        std::ceil((rail_track_y_max_[index] - rail_track_y_min_[index]) / kRailBinWidth_m)) + 1;
+    std::vector<double> top(bins, -kInf);
+    const auto& rk = rail_.knots();
+    for (std::size_t i = 0; i < rk.size(); ++i) {
+      for (double v : {rk[i], i + 1 < rk.size() ? 0.5 * (rk[i] + rk[i + 1]) : rk[i]}) {
+        double ty, tz, tdy, tdz;
+        railTrackPoint(side, v, &ty, &tz, &tdy, &tdz);
+        const auto j = static_cast<std::size_t>(
+            std::clamp((ty - rail_track_y_min_[index]) / kRailBinWidth_m, 0.0, static_cast<double>(bins - 1)));
+        top[j] = std::max(top[j], tz);
+      }
+    }
+    rail_top_bound_[index].assign(bins, kInf);
+    for (std::size_t j = 0; j < bins; ++j) {
+      double m = top[j];
+      if (j > 0) m = std::max(m, top[j - 1]);
+      if (j + 1 < bins) m = std::max(m, top[j + 1]);
+      if (std::isfinite(m)) rail_top_bound_[index][j] = m + 1e-6;
+    }
   }
+}
+
+double ContactGeometry::railTopBound(int side, double track_y) const {
+  const int index = side > 0 ? 0 : 1;
+  if (track_y < rail_track_y_min_[index] || track_y > rail_track_y_max_[index]) return kInf;  // off the rail
+  const std::vector<double>& bound = rail_top_bound_[index];
+  const auto j = static_cast<std::size_t>(std::clamp((track_y - rail_track_y_min_[index]) / kRailBinWidth_m, 0.0,
+                                                     static_cast<double>(bound.size() - 1)));
+  return bound[j];
 }
 
 void ContactGeometry::railTrackPoint(int side, double v, double* y, double* z, double* dy,
@@ -93,20 +126,26 @@ void ContactGeometry::railTrackPoint(int side, double v, double* y, double* z, d
 
 // Rail height at track lateral position Y (Newton on the rail's parameter); NaN outside the
 // rail table. Returns dz/dY and the rail profile coordinate through the pointers.
-double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, double* v_out) const {
+double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, double* v_out,
+                                     double* v_offset) const {
   const int index = side > 0 ? 0 : 1;
   if (track_y < rail_track_y_min_[index] || track_y > rail_track_y_max_[index]) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  double v = side * (track_y - side * rail_origin_y_) / std::cos(geometry_.rail_inclination_rad);
-  v = std::clamp(v, rail_.yMin(), rail_.yMax());
+  // Start: the upright rail's v, plus the offset the inclination gave at a nearby point (a
+  // scan's previous knot) if the caller passes one.
+  const double upright = side * (track_y - side * rail_origin_y_) / std::cos(geometry_.rail_inclination_rad);
+  double v = std::clamp(upright + (v_offset ? *v_offset : 0.0), rail_.yMin(), rail_.yMax());
   double y = 0, z = 0, dy = 1, dz = 0;
   for (int it = 0; it < 50; ++it) {
     railTrackPoint(side, v, &y, &z, &dy, &dz);
     const double step = (y - track_y) / dy;
     v = std::clamp(v - step, rail_.yMin(), rail_.yMax());
-    if (std::abs(step) < 1e-15) break;
+    // Newton: after a step below 1e-10 m the error is below (|y''|/(2|y'|))·1e-20 m, under
+    // 1e-16 m wherever |y''|/|y'| < 2·10^4 (the 60E1 head's R13 corner: about 10^3).
+    if (std::abs(step) < 1e-10) break;
   }
+  if (v_offset) *v_offset = v - upright;
   railTrackPoint(side, v, &y, &z, &dy, &dz);
   if (dz_dy) *dz_dy = dz / dy;
   if (v_out) *v_out = v;
@@ -114,12 +153,12 @@ double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, do
 }
 
 double ContactGeometry::wheelGap(int side, double y, double c, double s, double u,
-                                 const WheelRailProfile::Point& w, double* dgap) const {
+                                 const WheelRailProfile::Point& w, double* dgap, double* v_offset) const {
   const double ys = side * (geometry_.tapingLineHalfSpacing() + u);
   const double zs = -geometry_.nominal_rolling_radius_m + w.z_m;
   const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
   double dzr = 0.0;
-  const double zr = railHeightAt(side, Y, &dzr, nullptr);
+  const double zr = railHeightAt(side, Y, &dzr, nullptr, v_offset);
   if (std::isnan(zr)) return kInf;
   if (dgap) {
     const double dY = c * side - s * w.slope, dZ = s * side + c * w.slope;
@@ -154,7 +193,30 @@ ContactGeometry::Search ContactGeometry::searchSide(int side, double y, double r
   auto gap = [&](double u, double* dgap) { return wheelGap(side, y, c, s, u, wheel_.at(u), dgap); };
   const auto& k = wheel_.knots();
   std::vector<double> g(k.size());
-  for (std::size_t i = 0; i < k.size(); ++i) g[i] = wheelGap(side, y, c, s, k[i], wheel_knot_points_[i], nullptr);
+  // A lower bound of the gap at every knot (the wheel point's height over the rail's bound
+  // near it); the gap itself only where the bound does not already put the knot above the
+  // least gap known so far by more than the second point's tolerance (such a knot can be
+  // neither the minimum nor an accepted second point; the off-rail ones are infinite anyway).
+  const double B = geometry_.tapingLineHalfSpacing(), r0 = geometry_.nominal_rolling_radius_m;
+  std::vector<double> lower(k.size());
+  std::size_t most_promising = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const double ys = side * (B + k[i]), zs = -r0 + wheel_knot_points_[i].z_m;
+    const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
+    lower[i] = Z - railTopBound(side, Y);
+    if (lower[i] < lower[most_promising]) most_promising = i;
+  }
+  const double skip_margin = geometry_.second_contact_tolerance_m + 1e-6;
+  double least = wheelGap(side, y, c, s, k[most_promising], wheel_knot_points_[most_promising], nullptr);
+  double v_offset = 0.0;  // carried from knot to knot: Newton on the rail starts next to its root
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    if (lower[i] > least + skip_margin) {
+      g[i] = kInf;
+      continue;
+    }
+    g[i] = wheelGap(side, y, c, s, k[i], wheel_knot_points_[i], nullptr, &v_offset);
+    least = std::min(least, g[i]);
+  }
   auto refine = [&](std::size_t i, double* u_out) {
     double lo = k[i == 0 ? 0 : i - 1], hi = k[std::min(i + 1, k.size() - 1)];
     double dlo = 0.0, dhi = 0.0;

@@ -95,10 +95,12 @@ class ContactGeometry {
   /// Gap of one wheel at wheel coordinate u (wheel profile point w there), axle at height 0,
   /// roll with cosine c and sine s; its derivative along u through `dgap` if not null.
   double wheelGap(int side, double y, double c, double s, double u, const WheelRailProfile::Point& w,
-                  double* dgap) const;
+                  double* dgap, double* v_offset = nullptr) const;
   /// The local minimum of the gap nearest `seed_u` (bisection on the derivative), or NaN.
   double localMinimum(int side, double y, double roll, double seed_u, double* u_out) const;
-  double railHeightAt(int side, double track_y, double* dz_dy, double* v_out) const;
+  /// `v_offset` (in/out, may be null): the rail coordinate's offset from the upright rail's,
+  /// Newton's start and then its result.
+  double railHeightAt(int side, double track_y, double* dz_dy, double* v_out, double* v_offset = nullptr) const;
   void railTrackPoint(int side, double v, double* y, double* z, double* dy, double* dz) const;
   ContactPoint describe(int side, double y, double roll, double height, double u, double gap) const;
 
@@ -107,6 +109,10 @@ class ContactGeometry {
   double rail_origin_y_ = 0.0, rail_origin_z_ = 0.0;
   std::vector<WheelRailProfile::Point> wheel_knot_points_;  // the wheel spline at its knots
   double rail_track_y_min_[2] = {0.0, 0.0}, rail_track_y_max_[2] = {0.0, 0.0};  // [left, right]
+  // An upper bound of each rail's height over bins of track y (the scan's lower bound of the gap).
+  static constexpr double kRailBinWidth_m = 2.5e-4;
+  std::vector<double> rail_top_bound_[2];
+  double railTopBound(int side, double track_y) const;
 };
 
 /// Equivalent conicity at amplitude ŷ by harmonic linearisation of Δr(y): for y = ŷ·sin θ,
