@@ -27,7 +27,7 @@ TEST(FreeWheelsetOscillation, WavelengthIsKlingels) {
       FrictionLibrary::withReferenceConditions().find("dry")).parameters;
   FreeWheelsetSettings s;
   s.friction = {dry, dry};
-  s.duration_s = 6.0;
+  s.duration_s = 7.2;  // three whole cycles after the first half-cycle
   const FreeWheelsetRun run = simulateFreeWheelset(table, s);
 
   // Zero crossings of y (linear between samples) and the distance travelled at each.

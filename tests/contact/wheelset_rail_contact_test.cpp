@@ -211,7 +211,7 @@ TEST(WheelsetRailContact, LargeCreepageSaturatesAtMuTimesTheNormalForce) {
 TEST(WheelsetRailContact, MirrorImageSwapsTheWheels) {
   const StaticLoadCase s;
   const double r0 = geometry().solve(0.0).left.first.rolling_radius_m;
-  for (double y : {0.003, 0.0065}) {
+  for (double y : {0.0030123, 0.0065123}) {  // between table nodes: the table slopes mirror too
     SCOPED_TRACE("y = " + std::to_string(y * 1e3) + " mm");
     WheelsetMotion a = rollingAt(y, kSpeed / r0), b = rollingAt(-y, kSpeed / r0);
     a.position[2] -= 1e-5;  // loaded
