@@ -79,7 +79,7 @@ TEST(WheelsetRailContact, CentredAtRestCarriesTheStaticLoadFromHertz) {
   const ContactState st = geometry().solve(0.0);
   for (int side = 0; side < 2; ++side) {
     SCOPED_TRACE(side == 0 ? "left" : "right");
-    const WheelContact& wc = side == 0 ? st.left : st.right;
+    const WheelContactPoints& wc = side == 0 ? st.left : st.right;
     EXPECT_NEAR(r.wheels[side].Q_N, kLoad, 1e-6 * kLoad);
     EXPECT_NEAR(r.wheels[side].longitudinal_N, 0.0, 1e-9);
     double vertical = 0.0, outward = 0.0;
