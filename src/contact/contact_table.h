@@ -14,26 +14,9 @@
 #include <vector>
 
 #include "contact/wheel_rail_profile.h"
+#include "contact/wheelset_track_geometry.h"
 
 namespace locosim {
-
-/// Where the profiles sit on the wheelset and in the track.
-struct WheelsetTrackGeometry {
-  double nominal_rolling_radius_m = 0.5335;   ///< r0: radius at the taping line [m]
-  double flange_back_spacing_m = 1.360;       ///< distance between the flange backs [m]
-  double taping_line_from_flange_back_m = 0.070;  ///< wheel profile: flange back to y = 0 [m]
-  double track_gauge_m = 1.435;               ///< between the gauge faces [m]
-  double gauge_depth_m = 0.014;               ///< gauge measured this far below the rail top [m]
-  double rail_inclination_rad = std::atan(1.0 / 40.0);  ///< rail head tilted towards the centre
-  bool rigid_roll = true;       ///< false: roll held at 0 (test mode: each wheel at its own minimum gap)
-  double second_contact_tolerance_m = 1e-4;   ///< report a second point whose gap is below this [m]
-  double second_contact_separation_m = 2e-3;  ///< ... and that lies at least this far (on the wheel) from the first [m]
-
-  /// Lateral position of each wheel's taping line from the wheelset centre [m].
-  double tapingLineHalfSpacing() const {
-    return 0.5 * flange_back_spacing_m + taping_line_from_flange_back_m;
-  }
-};
 
 /// One contact point of one wheel.
 struct ContactPoint {
