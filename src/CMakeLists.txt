@@ -46,6 +46,7 @@ add_library(locosim_lib STATIC
   powertrain/torque_source_drive.cpp
   powertrain/tractive_effort.cpp
   studies/adhesion_curve_study.cpp
+  io/spatial_config.cpp
   io/track_config.cpp
   track/clothoid.cpp
   track/track_design.cpp

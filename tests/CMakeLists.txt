@@ -43,6 +43,7 @@ add_executable(locosim_tests
   track/clothoid_test.cpp
   track/track_design_test.cpp
   io/track_config_test.cpp
+  io/spatial_config_test.cpp
 )
 target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(locosim_tests PRIVATE LOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,6 +15,7 @@
 #include "contact/friction_library.h"
 #include "contact/friction_schedule.h"
 #include "contact/polach.h"
+#include "contact/wheelset_track_geometry.h"
 #include "control/creep_target.h"
 #include "control/pi_slip_controller.h"
 #include "control/reference_axle_detector.h"
@@ -22,6 +23,7 @@
 #include "powertrain/drive_table.h"
 #include "powertrain/notch_schedule.h"
 #include "powertrain/power_plant.h"
+#include "track/track_design.h"
 #include "vehicle/train_resistance.h"
 
 namespace locosim {
@@ -62,6 +64,19 @@ struct ControlSettings {
   bool redistribute_torque = false;      ///< share slipping groups' reductions among the others
 };
 
+/// How the full locomotive is modelled: in the vertical x–z plane, or in 3-D on a designed track.
+enum class ModelDimensions { Planar, Spatial };
+
+/// The `wheel_rail_contact:` section (spatial model only): the profiles and where they sit.
+struct WheelRailContactSettings {
+  std::string wheel_profile_file, rail_profile_file;  ///< absolute paths (models/profiles/)
+  /// r0 from the model's wheels.radius_m, flange_back_spacing from the section, gauge and rail
+  /// inclination from the track (the default track: 1435 mm, 1:40).
+  WheelsetTrackGeometry geometry;
+  double table_half_range_m = 0.015;  ///< contact table over −h … +h of lateral displacement [m]
+  double table_step_m = 5e-5;         ///< its step [m]
+};
+
 struct Scenario {
   std::string name;              ///< the config file's stem, e.g. "case1_constant_speed"
   std::string source_file;       ///< path of the config file
@@ -86,6 +101,15 @@ struct Scenario {
   std::shared_ptr<const LocomotiveDescription> locomotive;
   ModelDimensions dimensions = ModelDimensions::Planar;
   double grade = 0.0;            ///< rise/run, uphill positive [-]
+
+  /// locomotive_model.dimensions (model: locomotive); the single wheelset is always Planar.
+  ModelDimensions dimensions = ModelDimensions::Planar;
+  /// The designed track (`track:`, spatial only); null: the model's default straight, level track.
+  std::shared_ptr<const TrackDesign> track;
+  /// Chainage of the locomotive frame origin at t = 0 [m] (0 on the default track).
+  double track_start_chainage_m = 0.0;
+  /// The `wheel_rail_contact:` section (spatial only).
+  WheelRailContactSettings wheel_rail;
 
   WheelsetData wheelset;
   ContactPatch contact;

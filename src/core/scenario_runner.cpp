@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/errors.h"
 #include "core/provenance.h"
 #include "io/comparison_metrics.h"
 #include "model/locomotive_model.h"
@@ -19,6 +20,10 @@ const char* locosimVersion() { return LOCOSIM_VERSION; }
 
 std::unique_ptr<Model> makeModel(const Scenario& scenario) {
   if (scenario.model == "single_wheelset") return std::make_unique<SingleWheelsetModel>(scenario);
+  if (scenario.model == "locomotive" && scenario.dimensions == ModelDimensions::Spatial)
+    // The planar model would ignore the track and the profiles: refuse rather than run it.
+    throw ConfigError(scenario.source_file + ": locomotive_model.dimensions = spatial: this build of locosim "
+                      "has no spatial locomotive model; expected dimensions: planar");
   if (scenario.model == "locomotive") return std::make_unique<LocomotiveModel>(scenario);
   throw std::invalid_argument("unknown model '" + scenario.model + "'");
 }

@@ -12,6 +12,7 @@
 #include "control/traction_controller.h"
 #include "io/config_node.h"
 #include "io/drive_config.h"
+#include "io/spatial_config.h"
 #include "powertrain/drive_table.h"
 
 namespace locosim {
@@ -112,6 +113,7 @@ void readLocomotiveModel(const ConfigNode& node, Scenario& sc) {
   sc.wheelset.wheel_radius_m = description->wheelRadius_m();
   sc.wheelset.pitch_inertia_kg_m2 = description->bodies()[LocomotiveDescription::wheelsetBody(0)].inertia[1];
   sc.train.frontal_area_m2 = node.number("frontal_area_m2", NumberRule::above(0.0, 50.0, "m^2"));
+  sc.dimensions = readModelDimensions(node);
   sc.contact = description->contact().patch;  // default patch; a `contact` section overrides it
   sc.input_files.push_back({"model file", path});
   try {  // the URDF the model file names (already read and checked by LocomotiveDescription::load)
@@ -329,6 +331,7 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
     readLocomotive(root.child("locomotive"), sc);
   }
   readTrain(root.child("train"), sc);
+  readSpatialSections(root, sc);
   readPowerPlant(root.child("power_plant"), sc);
   if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);

@@ -171,7 +171,6 @@ TrackDesign readTrackData(const ConfigNode& node) {
     YAML::Node level(YAML::NodeType::Map);
     level["start_height_m"] = 0;
     YAML::Node first(YAML::NodeType::Map);
-    first.SetStyle(YAML::EmitterStyle::Flow);
     first["from_m"] = 0;
     first["gradient"] = 0;
     level["gradients"].push_back(first);
