@@ -34,6 +34,8 @@ add_library(locosim_lib STATIC
   model/locomotive_model.cpp
   model/locomotive_mechanics.cpp
   model/planar_mechanics.cpp
+  model/spatial_mechanics.cpp
+  model/spatial_forces.cpp
   model/spatial_suspension_elements.cpp
   model/track_follower.cpp
   powertrain/dc_generator_drive.cpp

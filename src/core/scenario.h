@@ -39,12 +39,6 @@ struct SimulationSettings {
   double controlPeriod_s() const { return control_every_steps * step_s; }
 };
 
-/// How the full locomotive model mobilises its bodies (`locomotive_model.dimensions`).
-enum class ModelDimensions {
-  Planar,   ///< every body in x, z and pitch on straight track (model/planar_mechanics.h)
-  Spatial,  ///< six coordinates per body on a designed track (model/spatial_mechanics.h)
-};
-
 enum class MotionMode {
   ConstantSpeed,  ///< ground speed held (SPEC §7 Case 1)
   TrainDynamics,  ///< speed from (6.20)/(6.21)
@@ -99,7 +93,6 @@ struct Scenario {
   ResistanceModel locomotive_resistance = ResistanceModel::ModifiedDavis;
   /// The full locomotive (model: locomotive); null for the single-wheelset model.
   std::shared_ptr<const LocomotiveDescription> locomotive;
-  ModelDimensions dimensions = ModelDimensions::Planar;
   double grade = 0.0;            ///< rise/run, uphill positive [-]
 
   /// locomotive_model.dimensions (model: locomotive); the single wheelset is always Planar.

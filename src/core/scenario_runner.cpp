@@ -20,10 +20,6 @@ const char* locosimVersion() { return LOCOSIM_VERSION; }
 
 std::unique_ptr<Model> makeModel(const Scenario& scenario) {
   if (scenario.model == "single_wheelset") return std::make_unique<SingleWheelsetModel>(scenario);
-  if (scenario.model == "locomotive" && scenario.dimensions == ModelDimensions::Spatial)
-    // The planar model would ignore the track and the profiles: refuse rather than run it.
-    throw ConfigError(scenario.source_file + ": locomotive_model.dimensions = spatial: this build of locosim "
-                      "has no spatial locomotive model; expected dimensions: planar");
   if (scenario.model == "locomotive") return std::make_unique<LocomotiveModel>(scenario);
   throw std::invalid_argument("unknown model '" + scenario.model + "'");
 }

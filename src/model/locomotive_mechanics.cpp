@@ -2,15 +2,12 @@
 #include "model/locomotive_mechanics.h"
 
 #include "model/planar_mechanics.h"
+#include "model/spatial_mechanics.h"
 
 namespace locosim {
 
 std::unique_ptr<LocomotiveMechanics> makeLocomotiveMechanics(const Scenario& scenario) {
-  switch (scenario.dimensions) {
-    case ModelDimensions::Spatial:
-    case ModelDimensions::Planar:
-      break;
-  }
+  if (scenario.dimensions == ModelDimensions::Spatial) return makeSpatialMechanics(scenario);
   return makePlanarMechanics(scenario);
 }
 

@@ -21,6 +21,8 @@ using SimTK::Vec3;
 constexpr int kBodies = 9;  // carbody, 2 bogies, 6 wheelsets (LocomotiveDescription order)
 constexpr int kAxles = LocomotiveDescription::kAxles;
 constexpr int kWheels = 2 * kAxles;
+/// A contact point steeper than this is on the flange root or the flange (/wheels/flange_contact).
+constexpr double kFlangeAngle_rad = 30.0 * SimTK::Pi / 180.0;
 
 /// The channels of the spatial model, relative to the track frame at each body's own chainage.
 struct SpatialChannels {
@@ -79,10 +81,12 @@ struct SpatialChannels {
                            "main contact point on the rail profile, from the rail's centre line, + towards the field side"});
     wear = l.add({"/wheels/wear_number", "wheel", kWheels, "N", "wear number T*gamma = |Fx*nu_x + Fy*nu_y| summed over the points"});
     flange_force = l.add({"/wheels/second_point_normal_force", "wheel", kWheels, "N",
-                          "normal force at the second (flange or tread) contact point; 0 in one-point contact"});
-    flange = l.add(ChannelSpec{"/wheels/two_point_contact", "wheel", kWheels, "1",
-                               "1 while the wheel touches its rail at two points", ChannelType::Int32}
-                       .flags({"one_point", "two_point"}));
+                          "normal force at the second contact point of the table (a second Hertz patch within the "
+                          "approach: near-conformal tread contact or the flange); 0 where only one point carries"});
+    flange = l.add(ChannelSpec{"/wheels/flange_contact", "wheel", kWheels, "1",
+                               "1 while a point with a contact angle above 30 deg carries load (flange root or flange)",
+                               ChannelType::Int32}
+                       .flags({"tread", "flange"}));
     axle_lateral = l.add({"/axles/lateral_displacement", "axle", kAxles, "m",
                           "wheelset centre relative to the track centreline, left positive"});
     axle_yaw = l.add({"/axles/angle_of_attack", "axle", kAxles, "rad",
@@ -109,7 +113,8 @@ class SpatialMechanics : public LocomotiveMechanics {
   explicit SpatialMechanics(const Scenario& sc)
       : description_(*sc.locomotive), matter_(system_), forces_(system_), gravity_(forces_, matter_, Vec3(0, 0, -kGravity)) {
     const LocomotiveDescription& d = description_;
-    start_ = sc.track_start_chainage_m;
+    // On the default track the locomotive starts 20 m in (its rear coupler at 9.5 m).
+    start_ = sc.track ? sc.track_start_chainage_m : 20.0;
     track_ = sc.track ? sc.track
                       : defaultStraightTrack(sc.grade, start_ + 100.0 + std::max(sc.initial_speed_m_s, 30.0) *
                                                                           (sc.simulation.duration_s + 10.0));
@@ -173,7 +178,15 @@ class SpatialMechanics : public LocomotiveMechanics {
   int trainQIndex() const override { return train_.getFirstQIndex(state_); }
   int trainUIndex() const override { return train_.getFirstUIndex(state_); }
   double trainStartCoordinate() const override { return start_ + description_.coupler().point.x; }
-  void finishStep() override { matter_.normalizeQuaternions(state_); }
+  /// Each body's orientation quaternion (its first four q) back to unit length.
+  void finishStep() override {
+    SimTK::Vector& q = state_.updQ();
+    for (const SimTK::MobilizedBody& b : bodies_) {
+      const int i = b.getFirstQIndex(state_);
+      const double norm = std::sqrt(q[i] * q[i] + q[i + 1] * q[i + 1] + q[i + 2] * q[i + 2] + q[i + 3] * q[i + 3]);
+      for (int k = 0; k < 4; ++k) q[i + k] /= norm;
+    }
+  }
 
   double carbodySpeed_m_s() const override {
     const int c = LocomotiveDescription::kCarbody;
@@ -269,7 +282,9 @@ class SpatialMechanics : public LocomotiveMechanics {
         row[c.rail_position + w] = p.rail_profile_y_m;
         row[c.wear + w] = wheel.wear_number_N;
         row[c.flange_force + w] = wheel.points[1].active ? wheel.points[1].normal_force_N : 0.0;
-        row[c.flange + w] = wheel.points[1].active ? 1.0 : 0.0;
+        bool flange = false;
+        for (const ContactPointResult& q : wheel.points) flange = flange || (q.active && q.contact_angle_rad > kFlangeAngle_rad);
+        row[c.flange + w] = flange ? 1.0 : 0.0;
       }
     }
   }
