@@ -22,7 +22,7 @@ constexpr int kBodies = 9;  // carbody, 2 bogies, 6 wheelsets (LocomotiveDescrip
 constexpr int kAxles = LocomotiveDescription::kAxles;
 constexpr int kWheels = 2 * kAxles;
 /// A contact point steeper than this is on the flange root or the flange (/wheels/flange_contact).
-constexpr double kFlangeAngle_rad = 30.0 * SimTK::Pi / 180.0;
+constexpr double kFlangeAngle_rad = 30.0 * 3.14159265358979323846 / 180.0;
 
 /// The channels of the spatial model, relative to the track frame at each body's own chainage.
 struct SpatialChannels {
