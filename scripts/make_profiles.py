@@ -97,7 +97,8 @@ RAIL_R1_MM, RAIL_R2_MM, RAIL_R3_MM = 300.0, 80.0, 13.0
 RAIL_Y12_MM = 20.456 / 2.0         # R300 / R80 tangent point
 RAIL_Y23_MM = 52.053 / 2.0         # R80 / R13 tangent point
 RAIL_SIDE_SLOPE = 20.0             # side face: 20 down for 1 out (1:20)
-RAIL_SIDE_DEPTH_MM = 20.0          # table ends this far below the crown on the side face
+RAIL_SIDE_DEPTH_MM = 35.0          # table ends this far below the crown on the side face: below the
+                                   # flange tip (28 mm under the tread) wherever a flange can reach
 
 
 def rail_geometry():
@@ -164,7 +165,7 @@ def main():
         "nominal rolling radius: not part of the profile (the wheelset's r0 at y = 0)",
     ], s, zw)
 
-    # Rail: 0.1 mm steps across the head out to 16 mm below the crown on the side faces.
+    # Rail: 0.1 mm steps across the head out to RAIL_SIDE_DEPTH_MM below the crown on the side faces.
     g = rail_geometry()
     y_end = g["p34"][0] + (RAIL_SIDE_DEPTH_MM + g["p34"][1]) / RAIL_SIDE_SLOPE
     y_end = math.floor(y_end * 10.0) / 10.0

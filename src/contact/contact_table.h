@@ -66,6 +66,12 @@ class ContactGeometry {
   std::vector<ContactState> table(double y_min_m, double y_max_m, double step_m) const;
 
   const WheelsetTrackGeometry& geometry() const { return geometry_; }
+  /// Vertical gap between the wheel point at profile coordinate u (from the taping line, + field
+  /// side) of wheel `side` (+1 left, −1 right) and the rail below it, for the wheelset at lateral
+  /// displacement y and roll with its axle at height 0 (add the axle height); +inf off the rail.
+  double verticalGap(int side, double y, double roll, double u) const {
+    return wheelGap(side, y, std::cos(roll), std::sin(roll), u, wheel_.at(u), nullptr);
+  }
   /// Rail placement: lateral position of each rail's profile origin from the track centre
   /// (left; the right is its mirror) and the height of the profile origin [m].
   double railOriginY() const { return rail_origin_y_; }

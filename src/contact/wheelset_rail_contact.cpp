@@ -17,37 +17,6 @@ using SimTK::Vec3;
 
 Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
-// Rates per metre of y of the table quantities the vertical gap depends on, on the
-// segment that holds y (the table is linear there): axle height, roll, and each point's gap
-// (0 where lookup() takes the nearer entry's point instead of blending).
-struct TableSlopes {
-  double height = 0.0, roll = 0.0;
-  std::array<std::array<double, 2>, 2> gap{};
-};
-
-TableSlopes slopesAt(const WheelsetContactTable& table, double y) {
-  const auto& e = table.entries();
-  const double step = table.step_m();
-  const double x = (y + table.halfRange_m()) / step;
-  const std::size_t i =
-      static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, static_cast<double>(e.size() - 2)));
-  const TableEntry& p = e[i];
-  const TableEntry& q = e[i + 1];
-  TableSlopes s;
-  s.height = (q.axle_height_m - p.axle_height_m) / step;
-  s.roll = (q.roll_rad - p.roll_rad) / step;
-  for (int side = 0; side < 2; ++side) {
-    for (int k = 0; k < 2; ++k) {
-      const TableContactPoint& a = p.points[side][k];
-      const TableContactPoint& b = q.points[side][k];
-      if (a.present && b.present && std::abs(a.wheel_profile_y_m - b.wheel_profile_y_m) < 1e-3) {
-        s.gap[side][k] = (b.gap_m - a.gap_m) / step;
-      }
-    }
-  }
-  return s;
-}
-
 }  // namespace
 
 WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const TrackFrame& frame,
@@ -76,7 +45,15 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         << table.halfRange_m() * 1e3 << " mm): flange climb or derailment";
     throw SimulationError(msg.str());
   }
-  const TableSlopes slope = slopesAt(table, y);
+  // The table node nearest to y: each point's gap is taken there and carried to y along that
+  // point's own surface slope (−tanγ per metre to the left for the left wheel, +tanγ for the
+  // right), so the lateral stiffness and damping of a point are its normal ones projected
+  // (k_n·sin²γ), never the rigid geometry's steep kinks between two nodes (the jump to the
+  // flange root changes the rigid roll by 3.6 mrad within 0.1 mm).
+  const auto& nodes = table.entries();
+  const std::size_t nearest = static_cast<std::size_t>(std::clamp(
+      std::lround((y + table.halfRange_m()) / table.step_m()), 0L, static_cast<long>(nodes.size()) - 1));
+  const TableEntry& node = nodes[nearest];
 
   // Rates relative to the track: the frame turns at angular_rate_per_m per metre travelled.
   const Vec3 frame_rate = toVec3(frame.angular_rate_per_m) * SimTK::dot(v, t);
@@ -96,9 +73,11 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
       if (!tp.present) continue;
       ContactPointResult& r = wheel.points[k];
       const double a_off = tp.axle_offset_m;
-      const double gap = (out.height_m - entry.axle_height_m) + (out.roll_rad - entry.roll_rad) * a_off + tp.gap_m;
-      const double gap_rate = height_rate + roll_rate * a_off +
-                              lateral_rate * (-slope.height - slope.roll * a_off + slope.gap[side][k]);
+      const TableContactPoint& at_node = node.points[side][k].present ? node.points[side][k] : tp;
+      const double surface_slope = -sign * std::tan(at_node.contact_angle_rad);  // d(gap)/dy at fixed height, roll
+      const double gap = (out.height_m - node.axle_height_m) + (out.roll_rad - node.roll_rad) * at_node.axle_offset_m +
+                         at_node.gap_m + surface_slope * (y - node.lateral_displacement_m);
+      const double gap_rate = height_rate + roll_rate * a_off + lateral_rate * surface_slope;
       const double penetration = settings.vertical_offset_m[side] - gap;
       const double cos_angle = std::cos(tp.contact_angle_rad), sin_angle = std::sin(tp.contact_angle_rad);
       r.contact_angle_rad = tp.contact_angle_rad;

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "contact/polach.h"
+#include "core/creep_step_guard.h"
+#include "core/errors.h"
 #include "core/units.h"
 
 namespace locosim {
@@ -101,7 +103,12 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
     const PolachFriction& friction = settings_.friction[condition];
     const WheelsetMotion motion{X[body].p(), X[body].R(), v[body], w[body]};
     WheelsetContactResult& c = contacts_[axle];
-    c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction});
+    try {
+      c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction});
+    } catch (const SimulationError& e) {
+      throw SimulationError("at t = " + messageNumber(t) + " s, axle " + std::to_string(axle + 1) + " (chainage " +
+                            messageNumber(followers_[axle].chainage_m()) + " m): " + e.what());
+    }
     forces[index] += SpatialVec(c.moment_about_centre, c.force);
     const double ground_speed = ~v[body] * toSimTK(frame.tangent());
     for (int side = 0; side < 2; ++side) {
