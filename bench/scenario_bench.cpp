@@ -87,4 +87,16 @@ BENCHMARK(BM_Case1Locomotive_AcInductionBogie_SingleThread)->Unit(benchmark::kMi
 void BM_Case1Locomotive_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_locomotive.yaml"); }
 BENCHMARK(BM_Case1Locomotive_Hdf5)->Unit(benchmark::kMillisecond)->Iterations(2);
 
+// The spatial model (9 free bodies, 54 degrees of freedom, wheel-rail contact from the
+// profile table) against its planar twin, 10 s on straight track at 40 km/h under notch 8.
+void BM_TangentPlanar_SingleThread(benchmark::State& state) { runWithoutOutput(state, "tangent_planar.yaml"); }
+BENCHMARK(BM_TangentPlanar_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2);
+void BM_TangentSpatial_SingleThread(benchmark::State& state) { runWithoutOutput(state, "tangent_spatial.yaml"); }
+BENCHMARK(BM_TangentSpatial_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2);
+void BM_TangentSpatial_Hdf5(benchmark::State& state) { runWithHdf5(state, "tangent_spatial.yaml"); }
+BENCHMARK(BM_TangentSpatial_Hdf5)->Unit(benchmark::kMillisecond)->Iterations(2);
+// The heavy-haul curve at balance speed, coasting: 55 s through 820 m of tangent, transitions and R = 300 m.
+void BM_CurveSpatial_SingleThread(benchmark::State& state) { runWithoutOutput(state, "curve_spatial.yaml"); }
+BENCHMARK(BM_CurveSpatial_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace

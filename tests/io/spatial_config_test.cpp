@@ -341,15 +341,5 @@ TEST(SpatialConfig, ResolvedConfigReloadsToTheSameValues) {
   }
 }
 
-TEST(SpatialConfig, TheRunnerDoesNotRunASpatialScenarioWithThePlanarModel) {
-  const Scenario sc = loadScenario(kTangentSpatial);
-  try {
-    test::runInMemory(sc);
-    ADD_FAILURE() << "a spatial scenario ran";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("locomotive_model.dimensions = spatial"), std::string::npos) << e.what();
-  }
-}
-
 }  // namespace
 }  // namespace locosim

@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""locosim — the curving figures of spatial-model runs, one row per result file.
+
+Usage: /usr/bin/python3 scripts/curving_report.py RUN.h5 [RUN.h5 ...] [--from-m S0 --to-m S1]
+       [--tangent TANGENT.h5] [-o REPORT.csv]
+
+For each file, over the rows where the carbody's chainage lies in [from, to] (default: the
+whole circular curve of the track, found from /track/curvature as the chainages within 1 % of
+its largest |curvature|), it reports: speed, curvature radius and cant at the carbody; per
+axle the mean lateral displacement [mm] and angle of attack [mrad]; per wheel the largest
+Y/Q and whether the flange carried load; the largest Y/Q over all wheels; the mean sum of the
+rails' longitudinal forces on all wheels (−Σ, the curving resistance plus the running
+resistance the wheels see) [N]; with --tangent, the same sum on straight track subtracted
+(the curving resistance) and Röckl's empirical value for standard gauge,
+w = 650/(R − 55) N/kN for R ≥ 350 m, 530/(R − 35) N/kN below (R in m), times the weight; per
+axle the adhesion utilisation |creep force|/(μ_max·load) and the tractive effort.
+Reads through scripts/locosim_results.py; units in the column names.
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import locosim_results as lr  # noqa: E402
+
+
+def rockl_N_per_kN(radius_m):
+    """Röckl's curving resistance for standard gauge [N/kN] (radius in m)."""
+    return 650.0 / (radius_m - 55.0) if radius_m >= 350.0 else 530.0 / (radius_m - 35.0)
+
+
+def window(ds_track, lo, hi):
+    s = ds_track["chainage"].values[:, 0]
+    if lo is None or hi is None:
+        k = np.abs(ds_track["curvature"].values[:, 0])
+        if k.max() <= 0:
+            raise lr.ResultError("no curve in this run's track: give --from-m and --to-m")
+        inside = k >= 0.99 * k.max()
+        lo_, hi_ = s[inside].min(), s[inside].max()
+        lo = lo_ if lo is None else lo
+        hi = hi_ if hi is None else hi
+    return (s >= lo) & (s <= hi), lo, hi
+
+
+def longitudinal_sum(path, lo=None, hi=None):
+    tr = lr.load(path, "track")
+    mask, lo, hi = window(tr, lo, hi)
+    wh = lr.load(path, "wheels")
+    return -wh["creep_force"].values[mask].sum(axis=1).mean(), lo, hi
+
+
+def report(path, lo, hi, tangent):
+    tr = lr.load(path, "track")
+    mask, lo, hi = window(tr, lo, hi)
+    if not mask.any():
+        raise lr.ResultError(f"{path}: no rows with the carbody between {lo} and {hi} m")
+    veh, ax, wh = lr.load(path, "vehicle"), lr.load(path, "axles"), lr.load(path, "wheels")
+    curvature = float(np.mean(tr["curvature"].values[mask, 0]))
+    row = {
+        "file": os.path.basename(path),
+        "from_m": round(float(lo), 3), "to_m": round(float(hi), 3),
+        "speed_kmh": round(float(np.mean(veh["speed"].values[mask])) * 3.6, 3),
+        "radius_m": round(1.0 / curvature, 2) if curvature else math.inf,
+        "cant_mm": round(float(np.mean(tr["cant"].values[mask, 0])) * 1e3, 2),
+        "tractive_effort_N": round(float(np.mean(veh["tractive_effort"].values[mask])), 1),
+    }
+    for a in range(ax.sizes["axle"]):
+        row[f"lateral_displacement_mm_axle{a + 1}"] = round(float(np.mean(ax["lateral_displacement"].values[mask, a])) * 1e3, 3)
+        row[f"angle_of_attack_mrad_axle{a + 1}"] = round(float(np.mean(ax["angle_of_attack"].values[mask, a])) * 1e3, 3)
+        load = ax["normal_load"].values[mask, a]
+        force = ax["creep_force"].values[mask, a]
+        mu_max = ax["mu_max"].values[mask, a]
+        util = np.abs(force) / np.maximum(mu_max * load, 1e-9)
+        row[f"adhesion_utilisation_axle{a + 1}"] = round(float(np.mean(util)), 4)
+        row[f"tractive_effort_N_axle{a + 1}"] = round(float(np.mean(force)), 1)
+    yq = wh["y_over_q"].values[mask]
+    flange = wh["flange_contact"].values[mask]
+    labels = [str(v) for v in wh["wheel"].values]
+    for w, label in enumerate(labels):
+        row[f"max_y_over_q_{label}"] = round(float(yq[:, w].max()), 4)
+        row[f"flange_contact_share_{label}"] = round(float(flange[:, w].mean()), 3)
+    row["max_y_over_q"] = round(float(yq.max()), 4)
+    resistance = -wh["creep_force"].values[mask].sum(axis=1).mean()
+    row["rail_longitudinal_resistance_N"] = round(float(resistance), 1)
+    if tangent:
+        base, _, _ = longitudinal_sum(tangent, 0.0, 1e12)
+        with h5py.File(path, "r") as f:
+            weight_kN = float(np.atleast_1d(f["model"].attrs["mass"])[0]) * 9.81 / 1e3
+        row["curving_resistance_N"] = round(float(resistance - base), 1)
+        row["rockl_curving_resistance_N"] = round(rockl_N_per_kN(abs(1.0 / curvature)) * weight_kN, 1)
+    return row
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("files", nargs="+")
+    p.add_argument("--from-m", type=float, default=None, help="window start, carbody chainage [m]")
+    p.add_argument("--to-m", type=float, default=None, help="window end, carbody chainage [m]")
+    p.add_argument("--tangent", help="a straight-track run at the same speed and notch (the baseline)")
+    p.add_argument("-o", "--output", help="CSV file (default: print)")
+    a = p.parse_args(argv)
+    try:
+        rows = [report(f, a.from_m, a.to_m, a.tangent) for f in a.files]
+    except (lr.ResultError, KeyError) as e:
+        print(f"curving_report: {e}", file=sys.stderr)
+        return 1
+    keys = list(rows[0].keys())
+    out = open(a.output, "w", newline="") if a.output else sys.stdout
+    w = csv.DictWriter(out, fieldnames=keys, extrasaction="ignore")
+    w.writeheader()
+    for r in rows:
+        w.writerow(r)
+    if a.output:
+        out.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
