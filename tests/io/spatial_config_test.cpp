@@ -259,7 +259,8 @@ TEST(SpatialConfig, ProfileFilesAreReadAtLoadTime) {
   swapped = replaced(swapped, "uic60_rail.csv", "s1002_wheel.csv");
   swapped = replaced(swapped, "SWAP", "uic60_rail.csv");
   message = errorOf(swapped);
-  EXPECT_NE(message.find("wheel_rail_contact"), std::string::npos) << message;
+  EXPECT_NE(message.find("wheel_rail_contact: the wheel profile"), std::string::npos) << message;
+  EXPECT_NE(message.find("give no contact at lateral displacement 0 mm"), std::string::npos) << message;
   std::filesystem::remove_all(dir);
 }
 
@@ -307,6 +308,23 @@ TEST(SpatialConfig, StartMustBeOnTheTrackAndOnTangent) {
   EXPECT_NE(message.find("track.start_chainage_m: puts the locomotive"), std::string::npos) << message;
   EXPECT_NE(message.find("(the default: rear coupler at 5 m"), std::string::npos) << message;
   EXPECT_NE(message.find("no tangent long enough"), std::string::npos) << message;
+}
+
+TEST(SpatialConfig, TheStartBelongsToTheScenarioNotToTheTrackFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("locosim_spatial_track_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string track_file = (dir / "track.yaml").string();
+  std::ofstream(track_file) << kTangentThenCurve.substr(2) << "\nstart_chainage_m: 50\n";
+  const std::string text = withInlineTrack("  file: " + track_file);
+  const std::string message = errorOf(text);
+  EXPECT_NE(message.find("track.yaml"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown key 'start_chainage_m'"), std::string::npos) << message;
+  // In the scenario's section, next to file:, it is read.
+  std::ofstream(track_file) << kTangentThenCurve.substr(2) << "\n";
+  const Scenario sc = loadScenarioText(withInlineTrack("  file: " + track_file + "\n  start_chainage_m: 50"), "f.yaml");
+  EXPECT_DOUBLE_EQ(sc.track_start_chainage_m, 50.0);
+  EXPECT_TRUE(hasInput(sc, "track file", track_file));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SpatialConfig, GradeBelongsToTheTrack) {
