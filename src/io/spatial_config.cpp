@@ -94,6 +94,25 @@ double readStartChainage(const ConfigNode& node, const TrackDesign& track, const
   return start;
 }
 
+/// At constant speed the run's end is known: the front of the locomotive must stay on the track.
+void checkEndOnTrack(const ConfigNode& root, const Scenario& sc, const TrackDesign& track) {
+  if (sc.motion != MotionMode::ConstantSpeed) return;
+  const std::vector<double> axles = sc.locomotive->axleX_m();
+  const double front_x = *std::max_element(axles.begin(), axles.end()) + kClearTangentAheadOfFrontAxle_m;
+  const double travelled = sc.initial_speed_m_s * sc.simulation.duration_s;
+  const double front_at_end = sc.track_start_chainage_m + front_x + travelled;
+  if (front_at_end > track.length()) {
+    const double longest = (track.length() - sc.track_start_chainage_m - front_x) / sc.initial_speed_m_s;
+    root.child("simulation")
+        .fail("duration_s", "takes the locomotive " + metres(travelled) + " along the track at the constant " +
+                                ConfigNode::numberText(sc.initial_speed_m_s * 3.6) + " km/h, so that " +
+                                metres(kClearTangentAheadOfFrontAxle_m) + " ahead of its front axle reaches chainage " +
+                                metres(front_at_end) + ", beyond the end of the track at " + metres(track.length()) +
+                                "; expected at most " + ConfigNode::numberText(longest) + " s from start_chainage_m " +
+                                metres(sc.track_start_chainage_m));
+  }
+}
+
 /// One profile file of the `wheel_rail_contact:` section, read now so a bad file is a load error.
 WheelRailProfile readProfileFile(const ConfigNode& node, const std::string& key, std::string& absolute_path) {
   const std::string path = node.filePath(key);
@@ -169,6 +188,7 @@ void readSpatialSections(const ConfigNode& root, Scenario& sc) {
     if (!section.data_file.empty()) sc.input_files.push_back({"track file", section.data_file});
     auto track = std::make_shared<const TrackDesign>(std::move(section.design));
     sc.track_start_chainage_m = readStartChainage(node, *track, *sc.locomotive);
+    checkEndOnTrack(root, sc, *track);
     gauge_m = track->parameters().gauge_m;
     rail_inclination_rad = track->parameters().rail_inclination_rad;
     if (sc.grade != 0.0)

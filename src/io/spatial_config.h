@@ -17,7 +17,7 @@ namespace locosim {
 ModelDimensions readModelDimensions(const ConfigNode& locomotive_model);
 
 /// Reads `track:` and `wheel_rail_contact:` of the root into `sc`, which must already hold the
-/// model, the locomotive description, the dimensions and the train's grade. With a planar model
+/// model, the locomotive description, the dimensions, the motion, the simulation and the train's grade. With a planar model
 /// either section is refused; with the spatial model `wheel_rail_contact:` is required and
 /// `track:` optional. Adds the track and profile files to sc.input_files. Throws ConfigError.
 void readSpatialSections(const ConfigNode& root, Scenario& sc);

@@ -78,7 +78,7 @@ const std::string kTangentThenCurve =
     "  segments:\n"
     "    - {type: tangent, length_m: 200.0}\n"
     "    - {type: circular_curve, length_m: 100.0, radius_m: 500.0, direction: right}\n"
-    "    - {type: tangent, length_m: 100.0}";
+    "    - {type: tangent, length_m: 300.0}";
 
 TEST(SpatialConfig, TangentSpatialReadsTheProfilesAndTheDefaultTrack) {
   const Scenario sc = loadScenario(kTangentSpatial);
@@ -294,12 +294,12 @@ TEST(SpatialConfig, StartMustBeOnTheTrackAndOnTangent) {
 
   message = errorOf(text("8"));
   EXPECT_NE(message.find("track.start_chainage_m = '8'"), std::string::npos) << message;
-  EXPECT_NE(message.find("off the track (0 … 400 m)"), std::string::npos) << message;
+  EXPECT_NE(message.find("off the track (0 … 600 m)"), std::string::npos) << message;
 
-  message = errorOf(text("395"));
+  message = errorOf(text("595"));
   EXPECT_NE(message.find("off the track"), std::string::npos) << message;
 
-  // The last tangent (300 … 400 m) is also a place to start.
+  // The last tangent (300 … 600 m) is also a place to start.
   EXPECT_EQ(errorOf(text("320")), "");
 
   // A track that starts in a curve refuses the default start, and says it is the default.
@@ -325,6 +325,18 @@ TEST(SpatialConfig, TheStartBelongsToTheScenarioNotToTheTrackFile) {
   EXPECT_DOUBLE_EQ(sc.track_start_chainage_m, 50.0);
   EXPECT_TRUE(hasInput(sc, "track file", track_file));
   std::filesystem::remove_all(dir);
+}
+
+TEST(SpatialConfig, AConstantSpeedRunEndsOnTheTrack) {
+  // curve_spatial: 50.4 km/h from 15.5 m; 2 m ahead of the front axle is at 15.5 + 10.65 m at t = 0,
+  // so the 820 m track allows (820 − 26.15)/14 m/s = 56.70 s.
+  const double longest_s = (820.0 - (5.0 - kCouplerX_m) - (kFrontAxleX_m + 2.0)) / (50.4 / 3.6);
+  EXPECT_EQ(errorOf(replaced(absoluteText(kCurveSpatial), "duration_s: 55.0", "duration_s: 56.7")), "");
+  EXPECT_LT(56.7, longest_s);
+  const std::string message = errorOf(replaced(absoluteText(kCurveSpatial), "duration_s: 55.0", "duration_s: 56.8"));
+  EXPECT_NE(message.find("simulation.duration_s = '56.8': takes the locomotive"), std::string::npos) << message;
+  EXPECT_NE(message.find("beyond the end of the track at 820 m"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected at most 56.70"), std::string::npos) << message;
 }
 
 TEST(SpatialConfig, GradeBelongsToTheTrack) {
