@@ -44,7 +44,7 @@ std::pair<std::size_t, std::size_t> segmentsOf(const TrackDesign& track, double 
 }
 
 /// The starts at which [start + rear, start + front] lies within consecutive tangents, as text
-/// ("15.67 m … 186.3 m (segments 0 … 0, tangent from 0 m to 200 m)"), or "" if none does.
+/// ("10.5 m … 189.35 m (the tangent from 0 m to 200 m)", the first such stretch), or "" if none does.
 std::string possibleStarts(const TrackDesign& track, double rear_x, double front_x) {
   const auto& segments = track.parameters().segments;
   for (std::size_t i = 0; i < segments.size(); ++i) {
@@ -61,12 +61,21 @@ std::string possibleStarts(const TrackDesign& track, double rear_x, double front
   return "";
 }
 
+/// The stretch of the locomotive that must stand on tangent, in the locomotive frame: from the
+/// rear coupler to kClearTangentAheadOfFrontAxle_m ahead of the front axle [m].
+struct LocomotiveSpan {
+  double rear_x, front_x;
+  explicit LocomotiveSpan(const LocomotiveDescription& loco) : rear_x(loco.coupler().point.x) {
+    const std::vector<double> axles = loco.axleX_m();
+    front_x = *std::max_element(axles.begin(), axles.end()) + kClearTangentAheadOfFrontAxle_m;
+  }
+};
+
 /// `start_chainage_m` of the `track:` section, checked: the locomotive from its rear coupler to
 /// kClearTangentAheadOfFrontAxle_m ahead of its front axle stands on the track, on tangent.
 double readStartChainage(const ConfigNode& node, const TrackDesign& track, const LocomotiveDescription& loco) {
-  const std::vector<double> axles = loco.axleX_m();
-  const double rear_x = loco.coupler().point.x;
-  const double front_x = *std::max_element(axles.begin(), axles.end()) + kClearTangentAheadOfFrontAxle_m;
+  const LocomotiveSpan span_x(loco);
+  const double rear_x = span_x.rear_x, front_x = span_x.front_x;
   const bool given = node.has("start_chainage_m");
   const double start = node.number("start_chainage_m", kDefaultRearCouplerChainage_m - rear_x,
                                    NumberRule::between(-1e5, 1e5, "m, chainage of the locomotive frame origin at t = 0"));
@@ -97,8 +106,7 @@ double readStartChainage(const ConfigNode& node, const TrackDesign& track, const
 /// At constant speed the run's end is known: the front of the locomotive must stay on the track.
 void checkEndOnTrack(const ConfigNode& root, const Scenario& sc, const TrackDesign& track) {
   if (sc.motion != MotionMode::ConstantSpeed) return;
-  const std::vector<double> axles = sc.locomotive->axleX_m();
-  const double front_x = *std::max_element(axles.begin(), axles.end()) + kClearTangentAheadOfFrontAxle_m;
+  const double front_x = LocomotiveSpan(*sc.locomotive).front_x;
   const double travelled = sc.initial_speed_m_s * sc.simulation.duration_s;
   const double front_at_end = sc.track_start_chainage_m + front_x + travelled;
   if (front_at_end > track.length()) {
