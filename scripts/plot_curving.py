@@ -2,7 +2,9 @@
 """locosim — plot how the spatial locomotive model runs through a curve.
 
 Owns: reading the curving channels of one result file of `locomotive_model.dimensions:
-spatial` through locosim_results.py (the track's curvature and cant at the carbody, the
+spatial` through locosim_results.py (the track's curvature and cant at the carbody
+(/track/curvature, /track/cant over `body`; /bodies/track_curvature, /bodies/track_cant are
+read too), the
 wheel loads Q and the ratios Y/Q per wheel, the angle of attack and the lateral displacement
 per axle, the distance travelled and the start chainage) and drawing them into one PNG,
 written atomically, against the chainage of the locomotive frame origin,
@@ -37,29 +39,36 @@ import locosim_results as lr  # noqa: E402
 
 OUTPUT_SUFFIX = "_curving.png"
 
-# Each dataset read: its group, its dimension besides time (None for a series) and the
-# factor to the plotted unit for each unit accepted.
+# Each quantity read: the datasets that may hold it (the first present is used: the spatial
+# model writes the track at each body as /track/curvature and /track/cant; /bodies/track_*
+# is read as well), its dimension besides time (None for a series) and the factor to the
+# plotted unit for each unit accepted.
 DATASETS = {
-    "vehicle/position": (None, {"m": 1.0}),
-    "bodies/track_curvature": ("body", {"1/m": 1e3}),     # -> 1/km
-    "bodies/track_cant": ("body", {"m": 1e3, "mm": 1.0}),  # -> mm
-    "wheels/normal_load": ("wheel", {"N": 1e-3}),         # -> kN
-    "wheels/y_over_q": ("wheel", {"1": 1.0}),
-    "axles/angle_of_attack": ("axle", {"rad": 1e3, "mrad": 1.0}),       # -> mrad
-    "axles/lateral_displacement": ("axle", {"m": 1e3, "mm": 1.0}),     # -> mm
+    "position": (["vehicle/position"], None, {"m": 1.0}),
+    "curvature": (["track/curvature", "bodies/track_curvature"], "body", {"1/m": 1e3}),  # -> 1/km
+    "cant": (["track/cant", "bodies/track_cant"], "body", {"m": 1e3, "mm": 1.0}),      # -> mm
+    "normal_load": (["wheels/normal_load"], "wheel", {"N": 1e-3}),                     # -> kN
+    "y_over_q": (["wheels/y_over_q"], "wheel", {"1": 1.0}),
+    "angle_of_attack": (["axles/angle_of_attack"], "axle", {"rad": 1e3, "mrad": 1.0}),  # -> mrad
+    "lateral_displacement": (["axles/lateral_displacement"], "axle", {"m": 1e3, "mm": 1.0}),  # -> mm
 }
 
 # The carbody's label on the `body` dimension (it is also the first body).
 CARBODY = "carbody"
 
+SPATIAL_ONLY = ("a curving plot needs a result of the spatial model "
+                "(locomotive_model.dimensions: spatial)")
 
-def _read(path, groups, name):
+
+def _read(path, result, quantity):
     """(values over time [× dimension] in the plotted unit, coordinate labels or None)."""
-    group, _, var = name.partition("/")
-    dimension, factors = DATASETS[name]
-    ds = groups[group]
-    if var not in ds.variables:
-        raise lp.ResultError(f"{path}: missing dataset /{name}")
+    candidates, dimension, factors = DATASETS[quantity]
+    name = next((c for c in candidates if result.has(c)), None)
+    if name is None:
+        raise lp.ResultError(f"{path}: missing dataset " + " or ".join(f"/{c}" for c in candidates) +
+                             f"; {SPATIAL_ONLY}")
+    group, _, var = name.rpartition("/")
+    ds = result.group(group)
     variable = ds[var]
     units = lp.text(variable.attrs.get("units", ""))
     if units not in factors:
@@ -98,30 +107,23 @@ def _start_chainage(path, result):
 def load_results(path):
     """The channels the figure needs, in plotted units; ResultError with a clear message."""
     result = lp.open_result(path)
-    groups = {}
-    for group in sorted({name.partition("/")[0] for name in DATASETS}):
-        if not result.has_group(group):
-            raise lp.ResultError(f"{path}: no group /{group}; a curving plot needs a result of the "
-                                 "spatial model (locomotive_model.dimensions: spatial)")
-        groups[group] = result.group(group)
     data = {}
-    for name in DATASETS:
-        data[name], labels = _read(path, groups, name)
+    for quantity in DATASETS:
+        data[quantity], labels = _read(path, result, quantity)
         if labels is not None:
-            data[name + ":labels"] = labels
-    n = data["vehicle/position"].shape[0]
-    for name in DATASETS:
-        if data[name].shape[0] != n:
-            raise lp.ResultError(f"{path}: dataset /{name} has {data[name].shape[0]} rows, "
+            data[quantity + ":labels"] = labels
+    n = data["position"].shape[0]
+    for quantity in DATASETS:
+        if data[quantity].shape[0] != n:
+            raise lp.ResultError(f"{path}: the {quantity} dataset has {data[quantity].shape[0]} rows, "
                                  f"/vehicle/position has {n}")
     if n == 0:
         raise lp.ResultError(f"{path}: no rows")
-    bodies = data["bodies/track_curvature:labels"]
-    carbody = bodies.index(CARBODY) if CARBODY in bodies else 0
-    data["curvature"] = data["bodies/track_curvature"][:, carbody]
-    data["cant"] = data["bodies/track_cant"][:, carbody]
+    for quantity in ("curvature", "cant"):
+        bodies = data[quantity + ":labels"]
+        data[quantity] = data[quantity][:, bodies.index(CARBODY) if CARBODY in bodies else 0]
     data["start_chainage_m"] = _start_chainage(path, result)
-    data["chainage"] = data["vehicle/position"] + data["start_chainage_m"]
+    data["chainage"] = data["position"] + data["start_chainage_m"]
     lp.read_titles(result, data)
     return data
 
@@ -180,10 +182,10 @@ def draw_figure(data):
     twin = ax.twinx()
     twin.plot(s, data["cant"], color="tab:red", linestyle="--", label="cant")
     twin.set_ylabel("cant [mm]", color="tab:red")
-    _per_wheel(axes[1], data, "wheels/normal_load", "Q [kN]", "(b) Wheel loads Q (left solid, right dashed)")
-    _per_wheel(axes[2], data, "wheels/y_over_q", "Y/Q [1]", "(c) Y/Q per wheel")
-    _per_axle(axes[3], data, "axles/angle_of_attack", "angle of attack [mrad]", "(d) Angle of attack per axle")
-    _per_axle(axes[4], data, "axles/lateral_displacement", "y [mm]",
+    _per_wheel(axes[1], data, "normal_load", "Q [kN]", "(b) Wheel loads Q (left solid, right dashed)")
+    _per_wheel(axes[2], data, "y_over_q", "Y/Q [1]", "(c) Y/Q per wheel")
+    _per_axle(axes[3], data, "angle_of_attack", "angle of attack [mrad]", "(d) Angle of attack per axle")
+    _per_axle(axes[4], data, "lateral_displacement", "y [mm]",
               "(e) Lateral displacement of each wheelset from the track centre line (> 0: left)")
     for a in axes:
         _shade_curve(a, data)

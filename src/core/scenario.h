@@ -99,7 +99,8 @@ struct Scenario {
   ModelDimensions dimensions = ModelDimensions::Planar;
   /// The designed track (`track:`, spatial only); null: the model's default straight, level track.
   std::shared_ptr<const TrackDesign> track;
-  /// Chainage of the locomotive frame origin at t = 0 [m] (0 on the default track).
+  /// Chainage of the locomotive frame origin at t = 0 [m]; on the default track as by default on
+  /// any: the rear coupler at chainage 5 m.
   double track_start_chainage_m = 0.0;
   /// The `wheel_rail_contact:` section (spatial only).
   WheelRailContactSettings wheel_rail;

@@ -189,7 +189,8 @@ void readSpatialSections(const ConfigNode& root, Scenario& sc) {
   }
   const WheelsetTrackGeometry standard;  // the default straight, level track: 1435 mm, 1:40
   double gauge_m = standard.track_gauge_m, rail_inclination_rad = standard.rail_inclination_rad;
-  sc.track_start_chainage_m = 0.0;
+  // The default straight track starts at chainage 0: the rear coupler stands 5 m along it.
+  sc.track_start_chainage_m = kDefaultRearCouplerChainage_m - sc.locomotive->coupler().point.x;
   if (root.has("track")) {
     const ConfigNode node = root.child("track");
     TrackSection section = readTrack(node);

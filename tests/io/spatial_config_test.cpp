@@ -84,7 +84,7 @@ TEST(SpatialConfig, TangentSpatialReadsTheProfilesAndTheDefaultTrack) {
   const Scenario sc = loadScenario(kTangentSpatial);
   EXPECT_EQ(sc.dimensions, ModelDimensions::Spatial);
   EXPECT_EQ(sc.track, nullptr);
-  EXPECT_EQ(sc.track_start_chainage_m, 0.0);
+  EXPECT_DOUBLE_EQ(sc.track_start_chainage_m, 5.0 - kCouplerX_m);  // the default straight track from 0 on
   const WheelRailContactSettings& w = sc.wheel_rail;
   EXPECT_TRUE(std::filesystem::path(w.wheel_profile_file).is_absolute());
   EXPECT_TRUE(std::filesystem::equivalent(w.wheel_profile_file, kSource + "/models/profiles/s1002_wheel.csv"));

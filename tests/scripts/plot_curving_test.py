@@ -2,7 +2,7 @@
 
 Owns: writing a small netCDF-4-like HDF5 file with h5py (root /time and locosim_version, each
 group with its own time dimension scale and its coordinate: /vehicle/position,
-/bodies/track_curvature and /bodies/track_cant over `body`, /wheels/normal_load and
+/track/curvature and /track/cant over `body` (or /bodies/track_curvature, /bodies/track_cant), /wheels/normal_load and
 /wheels/y_over_q over `wheel` (1L, 1R, …), /axles/angle_of_attack and
 /axles/lateral_displacement over `axle`, /track@start_chainage_m), then checking what
 load_results() reads (chainage = position + start chainage, the carbody's column, the unit
@@ -48,7 +48,7 @@ curvature = np.where(in_curve, 1.0 / 300.0, 0.0)
 cant = np.where(in_curve, 0.1, 0.0)
 
 
-def write(path, skip=(), units=None, with_attribute=True):
+def write(path, skip=(), units=None, with_attribute=True, track_group="track/"):
     units = units or {}
     with h5py.File(path, "w") as f:
         f.attrs["locosim_version"] = "test"
@@ -90,8 +90,9 @@ def write(path, skip=(), units=None, with_attribute=True):
         body_curvature[:, 1] = 99.0  # a bogie's column: must not be taken for the carbody's
         body_cant = np.zeros((N, len(BODIES)))
         body_cant[:, 0] = cant
-        dataset("bodies/track_curvature", body_curvature, "1/m", "body", BODIES)
-        dataset("bodies/track_cant", body_cant, "m", "body", BODIES)
+        prefix = track_group  # "track/" as the spatial model writes it, or "bodies/track_"
+        dataset(prefix + "curvature", body_curvature, "1/m", "body", BODIES)
+        dataset(prefix + "cant", body_cant, "m", "body", BODIES)
         loads = np.full((N, len(WHEELS)), 109.5e3)
         dataset("wheels/normal_load", loads, "N", "wheel", WHEELS)
         dataset("wheels/y_over_q", np.full((N, len(WHEELS)), 0.1), "1", "wheel", WHEELS)
@@ -107,10 +108,10 @@ data = plot_curving.load_results(good)
 check(np.allclose(data["chainage"], position + START), "chainage = /vehicle/position + /track@start_chainage_m")
 check(np.allclose(data["curvature"], curvature * 1e3), "carbody curvature in 1/km (not a bogie's column)")
 check(np.allclose(data["cant"], cant * 1e3), "cant in mm")
-check(np.allclose(data["wheels/normal_load"], 109.5), "Q in kN")
-check(data["wheels/normal_load:labels"] == WHEELS, f"wheel labels {data['wheels/normal_load:labels']}")
-check(np.allclose(data["axles/angle_of_attack"], 2.0), "angle of attack in mrad")
-check(np.allclose(data["axles/lateral_displacement"], 4.0), "lateral displacement in mm")
+check(np.allclose(data["normal_load"], 109.5), "Q in kN")
+check(data["normal_load:labels"] == WHEELS, f"wheel labels {data['normal_load:labels']}")
+check(np.allclose(data["angle_of_attack"], 2.0), "angle of attack in mrad")
+check(np.allclose(data["lateral_displacement"], 4.0), "lateral displacement in mm")
 
 png = os.path.join(work, "curve.png")
 run = subprocess.run([sys.executable, os.path.join(scripts_dir, "plot_curving.py"), good, "-o", png],
@@ -123,6 +124,11 @@ with open(png, "rb") as f:
 # Default output name FILE_curving.png next to the file.
 run = subprocess.run([sys.executable, os.path.join(scripts_dir, "plot_curving.py"), good], capture_output=True, text=True)
 check(run.returncode == 0 and os.path.exists(os.path.join(work, "curve_curving.png")), f"default name: {run.stderr}")
+
+# The track at each body under /bodies (track_curvature, track_cant) is read as well.
+bodies_layout = os.path.join(work, "bodies_layout.h5")
+write(bodies_layout, track_group="bodies/track_")
+check(np.allclose(plot_curving.load_results(bodies_layout)["curvature"], curvature * 1e3), "/bodies/track_curvature")
 
 # Without the attribute the chainage starts at the distance travelled (the default track).
 no_attribute = os.path.join(work, "no_attribute.h5")
@@ -144,8 +150,8 @@ wrong_unit = os.path.join(work, "wrong_unit.h5")
 write(wrong_unit, units={"axles/angle_of_attack": "deg"})
 refused(wrong_unit, "/axles/angle_of_attack has units 'deg'")
 planar = os.path.join(work, "planar.h5")
-write(planar, skip=("bodies/track_curvature", "bodies/track_cant"))
-refused(planar, "no group /bodies")
+write(planar, skip=("track/curvature", "track/cant"), with_attribute=False)
+refused(planar, "missing dataset /track/curvature or /bodies/track_curvature")
 refused(os.path.join(work, "absent.h5"), "no such file")
 
 for message in failures:
