@@ -113,8 +113,9 @@ class SpatialMechanics : public LocomotiveMechanics {
   explicit SpatialMechanics(const Scenario& sc)
       : description_(*sc.locomotive), matter_(system_), forces_(system_), gravity_(forces_, matter_, Vec3(0, 0, -kGravity)) {
     const LocomotiveDescription& d = description_;
-    // On the default track the locomotive starts 20 m in (its rear coupler at 9.5 m).
-    start_ = sc.track ? sc.track_start_chainage_m : 20.0;
+    // The loader places the locomotive frame (its rear coupler at 5 m by default); a start that
+    // would put the rear coupler before the track's beginning is moved to 20 m in.
+    start_ = sc.track_start_chainage_m > -d.coupler().point.x ? sc.track_start_chainage_m : 20.0;
     track_ = sc.track ? sc.track
                       : defaultStraightTrack(sc.grade, start_ + 100.0 + std::max(sc.initial_speed_m_s, 30.0) *
                                                                           (sc.simulation.duration_s + 10.0));
