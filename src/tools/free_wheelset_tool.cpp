@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--y0-mm", y0_mm, "initial lateral displacement [mm]");
   app.add_option("--duration", s.duration_s, "simulated time [s]");
   app.add_option("--condition", condition, "friction condition (dry, wet)");
+  app.add_option("--accuracy", s.accuracy, "integrator's relative accuracy");
   app.add_option("--csv", csv_path, "write t,x,y,yaw,Q_left,Q_right samples here");
   try {
     app.parse(argc, argv);
@@ -36,8 +37,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (!(s.speed_m_s > 0.0) || !(s.duration_s > 0.0) || !(std::abs(y0_mm) < 10.0)) {
-      throw ConfigError("--speed and --duration must be positive and |--y0-mm| below 10");
+    if (!(s.speed_m_s > 0.0) || !(s.duration_s > 0.0) || !(std::abs(y0_mm) < 10.0) ||
+        !(s.accuracy > 0.0 && s.accuracy < 0.1)) {
+      throw ConfigError("--speed and --duration must be positive, |--y0-mm| below 10 and --accuracy in (0, 0.1)");
     }
     s.initial_lateral_m = y0_mm * 1e-3;
     const FrictionLibrary library = FrictionLibrary::withReferenceConditions();
