@@ -2,8 +2,9 @@
 // the static load from Hertz's approach (hertzContact at the point's curvatures); no
 // tangential force at rest; the creepages of pure rolling at a lateral displacement
 // (ν_x = (r_mean − r)/r_mean from the contact search's radii), of a lateral velocity
-// (ν_y = ẏ·cos δ/V) and of a yaw rate (ν_x = ∓b·ψ̇/V with b the contact point's lateral
-// position); Kalker's linear force at small creepage (−G·a·b·c11·ν_x from hertzContact and
+// (ν_y = ẏ·cos δ/V), of a yaw angle (ν_y = −tan ψ·cos δ) and of a yaw rate (ν_x = ∓b·ψ̇/V
+// with b the contact point's lateral position); Kalker's linear force at small creepage
+// (−G·a·b·c11·ν_x from hertzContact and
 // kalkerCoefficients); saturation at μ·N; mirror symmetry; the restoring sign of the
 // gravitational stiffness; the flange's outward Y; the error beyond the table.
 #include <gtest/gtest.h>
@@ -171,6 +172,29 @@ TEST(WheelsetRailContact, YawRateGivesOppositeLongitudinalCreepages) {
   EXPECT_NEAR(r.wheels[1].points[0].creepage_x, -br * yaw_rate / kSpeed, 1e-6 * bl * yaw_rate / kSpeed + 1e-12);
   // The creep forces resist the yawing.
   EXPECT_LT(r.moment_about_centre[2], 0.0);
+}
+
+TEST(WheelsetRailContact, YawAngleGivesLateralCreepageMinusTanPsi) {
+  const StaticLoadCase s;
+  const ContactState st = geometry().solve(0.0);
+  const double r0 = st.left.first.rolling_radius_m;
+  const double psi = 0.004;  // nose left, running straight along x
+  WheelsetMotion m;
+  m.position = SimTK::Vec3(0.0, 0.0, s.height);
+  m.rotation = SimTK::Rotation(psi, SimTK::ZAxis);
+  m.velocity = SimTK::Vec3(kSpeed, 0.0, 0.0);
+  // Rolling along its own heading: the axle's spin for the speed along the heading.
+  m.angular_velocity = (kSpeed * std::cos(psi) / r0) * m.rotation.y();
+  const auto r = wheelsetRailContact(m, straightTrack(), table(), s.settings, {plainFriction(0.4), plainFriction(0.4)});
+  EXPECT_NEAR(r.yaw_rad, psi, 1e-15);
+  for (int side = 0; side < 2; ++side) {
+    // The wheel slides sideways at −V·sin ψ in its contact plane (tilted by δ): ν_y = −tan ψ·cos δ.
+    EXPECT_NEAR(r.wheels[side].points[0].creepage_y, -std::tan(psi) * std::cos(st.left.first.contact_angle_rad), 1e-7);
+    EXPECT_NEAR(r.wheels[side].points[0].creepage_x, 0.0, 1e-7);
+    EXPECT_GT(r.wheels[side].points[0].force_y_N, 0.0);
+  }
+  // The rails push a wheelset yawed to the left to the left (it would run there kinematically).
+  EXPECT_GT(r.force[1], 0.0);
 }
 
 TEST(WheelsetRailContact, SmallLongitudinalCreepageGivesKalkersLinearForce) {
