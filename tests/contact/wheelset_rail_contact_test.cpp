@@ -6,7 +6,8 @@
 // with b the contact point's lateral position); Kalker's linear force at small creepage
 // (−G·a·b·c11·ν_x from hertzContact and
 // kalkerCoefficients); saturation at μ·N; mirror symmetry; the restoring sign of the
-// gravitational stiffness; the flange's outward Y; the error beyond the table.
+// gravitational stiffness; the flange's outward Y; invariance under turning the track frame
+// and the motion together; the error beyond the table.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -283,6 +284,55 @@ TEST(WheelsetRailContact, FlangeContactPushesTheRailOutwards) {
   ASSERT_NE(flange, nullptr);
   EXPECT_GT(r.wheels[0].Y_N, 0.5 * r.wheels[0].Q_N);  // Y/Q of a flange: well above the tread's
   EXPECT_LT(r.force[1], 0.0);
+}
+
+TEST(WheelsetRailContact, SameInATurnedCantedTrackFrame) {
+  // The forces depend on the motion relative to the track only: turning and canting the
+  // track frame and the wheelset's motion together turns the forces with them.
+  const StaticLoadCase s;
+  const double r0 = geometry().solve(0.0).left.first.rolling_radius_m;
+  WheelsetMotion local = rollingAt(0.0042123, 1.001 * kSpeed / r0);  // off a table node (the slopes)
+  local.position[2] -= 1e-5;
+  local.velocity[1] = 0.02;
+  local.angular_velocity += SimTK::Vec3(0.01, 0.0, 0.03);
+  local.rotation = local.rotation * SimTK::Rotation(0.003, SimTK::ZAxis);
+  const SimTK::Rotation turn = SimTK::Rotation(0.7, SimTK::ZAxis) * SimTK::Rotation(-0.1, SimTK::XAxis);
+  const SimTK::Vec3 origin(120.0, -35.0, 4.0);
+  TrackFrame frame = straightTrack();
+  frame.position = Eigen::Vector3d(origin[0], origin[1], origin[2]);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) frame.rotation(i, j) = turn[i][j];
+  }
+  WheelsetMotion moved;
+  moved.position = origin + turn * local.position;
+  moved.rotation = turn * local.rotation;
+  moved.velocity = turn * local.velocity;
+  moved.angular_velocity = turn * local.angular_velocity;
+  const std::array<PolachFriction, 2> mu{plainFriction(0.4), plainFriction(0.4)};
+  const auto a = wheelsetRailContact(local, straightTrack(), table(), s.settings, mu);
+  const auto b = wheelsetRailContact(moved, frame, table(), s.settings, mu);
+  EXPECT_NEAR(b.lateral_displacement_m, a.lateral_displacement_m, 1e-12);
+  EXPECT_NEAR(b.yaw_rad, a.yaw_rad, 1e-12);
+  EXPECT_NEAR(b.roll_rad, a.roll_rad, 1e-12);
+  EXPECT_NEAR(b.height_m, a.height_m, 1e-12);
+  for (int side = 0; side < 2; ++side) {
+    const WheelRailResult& p = a.wheels[side];
+    const WheelRailResult& q = b.wheels[side];
+    EXPECT_NEAR(q.Q_N, p.Q_N, 1e-6 * std::abs(p.Q_N) + 1e-6);
+    EXPECT_NEAR(q.Y_N, p.Y_N, 1e-6 * std::abs(p.Q_N) + 1e-6);
+    EXPECT_NEAR(q.longitudinal_N, p.longitudinal_N, 1e-6 * std::abs(p.Q_N) + 1e-6);
+    EXPECT_NEAR(q.points[0].creepage_x, p.points[0].creepage_x, 1e-10);
+    EXPECT_NEAR(q.points[0].creepage_y, p.points[0].creepage_y, 1e-10);
+    EXPECT_NEAR(q.points[0].spin_per_m, p.points[0].spin_per_m, 1e-9);
+  }
+  const SimTK::Vec3 turned = turn * a.force;
+  const SimTK::Vec3 turned_moment = turn * a.moment_about_centre;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(b.force[i], turned[i], 1e-6 * a.force.norm());
+    EXPECT_NEAR(b.moment_about_centre[i], turned_moment[i], 1e-6 * a.force.norm());
+  }
+  EXPECT_GT(std::abs(a.force[1]), 100.0);  // a case with lateral and longitudinal forces
+  EXPECT_GT(std::abs(a.wheels[0].longitudinal_N), 100.0);
 }
 
 TEST(WheelsetRailContact, BeyondTheTableIsASimulationError) {
