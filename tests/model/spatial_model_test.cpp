@@ -79,5 +79,62 @@ TEST(SpatialModel, StaticWheelLoadsCarryTheWeightEqually) {
   for (int a = 0; a < 6; ++a) EXPECT_NEAR(loads[2 * a], loads[2 * a + 1], 1e-6 * loads[2 * a]);
 }
 
+/// Newton's second law for the whole locomotive in the circular curve, along the track's lateral
+/// axis and normal: the rails' forces on the 12 wheels carry the mass times the track-plane
+/// acceleration V²κ·cos φ − g·sin φ (and M·(g·cos φ + V²κ·sin φ) along the normal); the coupler
+/// pulls along the tangent. Steady curving, so the bodies' own accelerations relative to the
+/// track are small: checked against 2 % of the lateral and 0.2 % of the vertical force.
+void expectCurveForceBalance(const std::string& config) {
+  const Scenario sc = loadScenario(kConfigs + config);
+  const MemoryResults r = runInMemory(sc);
+  const double mass = sc.locomotive->totalMass_kg();
+  const std::vector<double> kappa = r.series("/track/curvature", 0),
+                            cant = r.series("/track/cant", 0), V = r.series("/vehicle/speed");
+  double max_kappa = 0.0;
+  for (double k : kappa) max_kappa = std::max(max_kappa, std::fabs(k));
+  ASSERT_GT(max_kappa, 0.0);
+  std::vector<std::vector<double>> Y(12), Q(12), K(9);
+  for (int w = 0; w < 12; ++w) {
+    Y[w] = r.series("/wheels/lateral_force", w);
+    Q[w] = r.series("/wheels/normal_load", w);
+  }
+  for (int b = 0; b < 9; ++b) K[b] = r.series("/track/curvature", b);
+  double lateral = 0.0, normal = 0.0, expected_lateral = 0.0, expected_normal = 0.0;
+  int n = 0;
+  const double spacing = sc.track->parameters().contact_spacing_m;
+  for (std::size_t i = 0; i < kappa.size(); ++i) {
+    // Every body in the circular curve.
+    bool inside = true;
+    for (int b = 0; b < 9; ++b) inside = inside && std::fabs(K[b][i]) >= 0.999 * max_kappa;
+    if (!inside) continue;
+    double Fl = 0.0, Fn = 0.0;
+    for (int w = 0; w < 12; ++w) {
+      Fl += (w % 2 == 0) ? -Y[w][i] : Y[w][i];  // Y: the wheel's push on the rail, outwards (left wheel: −l)
+      Fn += Q[w][i];
+    }
+    const double phi = std::asin(cant[i] / spacing);
+    lateral += Fl;
+    normal += Fn;
+    expected_lateral += mass * (V[i] * V[i] * kappa[i] * std::cos(phi) - kGravity * std::sin(phi));
+    expected_normal += mass * (kGravity * std::cos(phi) + V[i] * V[i] * kappa[i] * std::sin(phi));
+    ++n;
+  }
+  ASSERT_GT(n, 100);
+  lateral /= n;
+  normal /= n;
+  expected_lateral /= n;
+  expected_normal /= n;
+  std::printf("[curve %s] lateral rail forces %.1f N vs M*a %.1f N; normal %.1f N vs %.1f N (%d rows)\n", config.c_str(),
+              lateral, expected_lateral, normal, expected_normal, n);
+  EXPECT_NEAR(lateral, expected_lateral, 0.02 * std::fabs(expected_lateral) + 200.0);
+  EXPECT_NEAR(normal, expected_normal, 2e-3 * expected_normal);
+}
+
+TEST(SpatialModel, AboveBalanceSpeedTheRailsCarryTheUnbalancedLateralAcceleration) {
+  expectCurveForceBalance("curve_spatial_65kmh.yaml");
+}
+
+TEST(SpatialModel, BelowBalanceSpeedTheRailsCarryTheCantExcess) { expectCurveForceBalance("curve_spatial_30kmh.yaml"); }
+
 }  // namespace
 }  // namespace locosim
