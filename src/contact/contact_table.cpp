@@ -17,6 +17,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxRollRad = 0.06;   // bracket of the roll search (Δr up to ±45 mm)
 constexpr int kBisections = 200;       // stops earlier once the bracket no longer shrinks
 constexpr double kWarmBracketRad = 2e-5;  // first warm-start bracket half-width (≈ 0.03 mm of Δr)
+constexpr double kFollowStepRad = 1e-3;   // largest secant step when following contact points
+constexpr double kLowerRootStepRad = 2.5e-4;  // roll step of the search for lower rigid poses
+const double kSteepContactRad = 50.0 * std::acos(-1.0) / 180.0;  // flank contacts (F may rise)
 }  // namespace
 
 // The minimum-gap search of one wheel at one (y, roll) with the axle at height 0: `gap` is
@@ -296,29 +299,34 @@ ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) co
   double roll = 0.0;
   const double roll_guess = nearby ? nearby->roll_rad : std::numeric_limits<double>::quiet_NaN();
   bool followed = false;
-  if (geometry_.rigid_roll && nearby && nearby->left.first.present && nearby->right.first.present) {
-    // Follow both first contact points from the nearby state: the root of the local-minimum
-    // height difference by the secant method, then the full search at that roll must find the
-    // same two points and a zero height difference (else the contact has jumped).
-    double ul = nearby->left.first.wheel_profile_y_m, ur = nearby->right.first.wheel_profile_y_m;
+  // Follows one contact point per wheel (wheel coordinates ul, ur) from roll `start`: the root
+  // of the two local minima's height difference by the secant method (steps held to 1 mrad so
+  // each local minimum stays within reach of its seed); then the full search at that roll
+  // must find the same two points as the global minima and a zero height difference (else
+  // these two points are not the contact at any roll nearby). Leaves L, R at the root.
+  auto follow = [&](double ul, double ur, double start, double* root) {
     auto local = [&](double r) {
       return -localMinimum(+1, y, r, ul, &ul) + localMinimum(-1, y, r, ur, &ur);
     };
-    double r0 = nearby->roll_rad, r1 = r0 + 1e-6;
+    double r0 = start, r1 = r0 + 1e-6;
     double f0 = local(r0), f1 = local(r1);
     for (int it = 0; it < 40 && std::isfinite(f0) && std::isfinite(f1) && f1 != f0; ++it) {
-      const double r2 = r1 - f1 * (r1 - r0) / (f1 - f0);
+      const double step = std::clamp(-f1 * (r1 - r0) / (f1 - f0), -kFollowStepRad, kFollowStepRad);
       r0 = r1;
       f0 = f1;
-      r1 = r2;
+      r1 += step;
       f1 = local(r1);
       if (std::abs(f1) < 1e-14 || std::abs(r1 - r0) < 1e-16) break;
     }
-    if (std::isfinite(f1) && std::abs(r1) < kMaxRollRad) {
-      const double full = heights(r1, &L, &R);
-      followed = std::abs(full) < 1e-13 && std::abs(L.u1 - ul) < 1e-6 && std::abs(R.u1 - ur) < 1e-6;
-      if (followed) roll = r1;
-    }
+    if (!(std::isfinite(f1) && std::abs(r1) < kMaxRollRad)) return false;
+    const double full = heights(r1, &L, &R);
+    if (!(std::abs(full) < 1e-13 && std::abs(L.u1 - ul) < 1e-6 && std::abs(R.u1 - ur) < 1e-6)) return false;
+    *root = r1;
+    return true;
+  };
+  if (geometry_.rigid_roll && nearby && nearby->left.first.present && nearby->right.first.present) {
+    followed = follow(nearby->left.first.wheel_profile_y_m, nearby->right.first.wheel_profile_y_m,
+                      nearby->roll_rad, &roll);
   }
   if (geometry_.rigid_roll && !followed) {
     // F(roll) = h_left − h_right decreases with roll (rolling lifts the left wheel); it is
@@ -367,6 +375,73 @@ ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) co
     }
   }
   if (!followed) heights(roll, &L, &R);
+  // Followed outwards (away from the centred wheelset) the lowest pose stays the lowest;
+  // inwards a lower one can appear (the lowest family is born at a fold), so look for it.
+  const bool inwards = nearby && std::abs(y) < std::abs(nearby->lateral_displacement_m);
+  if (geometry_.rigid_roll && (!followed || inwards)) {
+    // F is not monotonic where a wheel touches on a flank steeper than the angle at which
+    // the flank's normal passes through the other wheel's contact point (h_left and h_right
+    // then fall together with roll; S1002's 70° flank on 60E1 at 1:40 is just beyond it):
+    // there several rolls let both wheels touch, and the root found above may be any of
+    // them. The wheelset under its load rests in the lowest: the one furthest in the
+    // direction of roll that lowers the wheel on its tread (its touch height falls with that
+    // roll at every root). From the root found, march that way in steps of kLowerRootStepRad
+    // while the flanging wheel touches steeper than kSteepContactRad; every sign change of F
+    // is a further root, refined in its bracket; the last is the rigid contact.
+    auto contactAngle = [&](int side, const Search& s) {
+      return std::atan(wheel_.at(s.u1).slope) + side * roll;
+    };
+    const bool right_flanging = contactAngle(-1, R) > contactAngle(+1, L);
+    const double lowering = right_flanging ? +1.0 : -1.0;  // + roll lowers the right wheel
+    auto flangingSteep = [&](double r) {
+      const Search& s = right_flanging ? R : L;
+      return std::atan(wheel_.at(s.u1).slope) + (right_flanging ? -r : r) > kSteepContactRad;
+    };
+    auto refineRoot = [&](double a, double fa, double b, double fb) {
+      // Illinois on [a, b] with F(a), F(b) of opposite signs; leaves L, R at the root.
+      int retained = 0;
+      double c = 0.5 * (a + b);
+      for (int it = 0; it < kBisections && std::abs(b - a) > 1e-15; ++it) {
+        c = (a * fb - b * fa) / (fb - fa);
+        if (!(c > std::min(a, b) && c < std::max(a, b))) c = 0.5 * (a + b);
+        const double fc = heights(c, &L, &R);
+        if (std::abs(fc) < 1e-14) break;
+        if ((fc > 0.0) == (fa > 0.0)) {
+          a = c;
+          fa = fc;
+          if (retained == +1) fb *= 0.5;
+          retained = +1;
+        } else {
+          b = c;
+          fb = fc;
+          if (retained == -1) fa *= 0.5;
+          retained = -1;
+        }
+      }
+      return c;
+    };
+    if (flangingSteep(roll)) {
+      double lowest = roll;
+      double prev = roll, fprev = 0.0;
+      for (int step = 1; step < 4 * static_cast<int>(kMaxRollRad / kLowerRootStepRad); ++step) {
+        const double next = roll + lowering * kLowerRootStepRad * step;
+        if (!(std::abs(next) < kMaxRollRad)) break;
+        const double fnext = heights(next, &L, &R);
+        const bool steep = flangingSteep(next);
+        if (fprev != 0.0 && (fnext > 0.0) != (fprev > 0.0)) {
+          lowest = refineRoot(prev, fprev, next, fnext);
+        }
+        // Past a root F falls (right flanging: rises for left flanging) in the lowering
+        // direction; once the flanging wheel touches gently with F of that sign, no
+        // further root follows.
+        if (!steep && lowering * fnext < 0.0) break;
+        prev = next;
+        fprev = fnext;
+      }
+      roll = lowest;
+      heights(roll, &L, &R);
+    }
+  }
   if (L.at_edge || R.at_edge) fail("the contact lies on the edge of the wheel profile table");
   ContactState st;
   st.lateral_displacement_m = y;
@@ -389,9 +464,15 @@ std::vector<ContactState> ContactGeometry::table(double y_min, double y_max, dou
   if (!(step > 0.0) || !(y_max >= y_min)) {
     throw ConfigError("contact table: needs y_max >= y_min and a positive step");
   }
-  std::vector<ContactState> out;
   const long n = std::lround((y_max - y_min) / step);
-  for (long i = 0; i <= n; ++i) out.push_back(solve(y_min + static_cast<double>(i) * step));
+  std::vector<ContactState> out(static_cast<std::size_t>(n + 1));
+  auto at = [&](long i) { return y_min + static_cast<double>(i) * step; };
+  // From the entry nearest the centre outwards, each warm-started from its inner neighbour.
+  long centre = 0;
+  for (long i = 0; i <= n; ++i) if (std::abs(at(i)) < std::abs(at(centre))) centre = i;
+  out[static_cast<std::size_t>(centre)] = solve(at(centre));
+  for (long i = centre + 1; i <= n; ++i) out[static_cast<std::size_t>(i)] = solve(at(i), out[static_cast<std::size_t>(i - 1)]);
+  for (long i = centre - 1; i >= 0; --i) out[static_cast<std::size_t>(i)] = solve(at(i), out[static_cast<std::size_t>(i + 1)]);
   return out;
 }
 

@@ -88,13 +88,16 @@ WheelsetContactTable::WheelsetContactTable(const ContactGeometry& geometry, doub
   half_range_m_ = half_range_m;
   step_m_ = 2.0 * half_range_m / static_cast<double>(steps);
   const double B = geometry.geometry().tapingLineHalfSpacing();
-  entries_.reserve(static_cast<std::size_t>(steps + 1));
-  ContactState previous;
-  for (long i = 0; i <= steps; ++i) {
+  entries_.resize(static_cast<std::size_t>(steps + 1));
+  // From the centre outwards, each entry warm-started from its inner neighbour (outwards the
+  // contact search's lowest rigid pose is followed; ContactGeometry::solve(y, nearby)).
+  std::vector<ContactState> states(entries_.size());
+  const long centre = steps / 2;
+  auto fill = [&](long i, const ContactState* inner) {
     const double y = -half_range_m + static_cast<double>(i) * step_m_;
-    const ContactState st = i == 0 ? geometry.solve(y) : geometry.solve(y, previous);
-    previous = st;
-    TableEntry e;
+    const ContactState st = inner ? geometry.solve(y, *inner) : geometry.solve(y);
+    states[static_cast<std::size_t>(i)] = st;
+    TableEntry& e = entries_[static_cast<std::size_t>(i)];
     e.lateral_displacement_m = y;
     e.roll_rad = st.roll_rad;
     e.axle_height_m = st.axle_height_m;
@@ -103,8 +106,10 @@ WheelsetContactTable::WheelsetContactTable(const ContactGeometry& geometry, doub
     e.points[0][1] = tablePoint(st.left.second, +1, B, reference_load_N, material);
     e.points[1][0] = tablePoint(st.right.first, -1, B, reference_load_N, material);
     e.points[1][1] = tablePoint(st.right.second, -1, B, reference_load_N, material);
-    entries_.push_back(e);
-  }
+  };
+  fill(centre, nullptr);
+  for (long i = centre + 1; i <= steps; ++i) fill(i, &states[static_cast<std::size_t>(i - 1)]);
+  for (long i = centre - 1; i >= 0; --i) fill(i, &states[static_cast<std::size_t>(i + 1)]);
   build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
