@@ -236,7 +236,7 @@ TEST(WheelsetRailContact, LargeCreepageSaturatesAtMuTimesTheNormalForce) {
 TEST(WheelsetRailContact, MirrorImageSwapsTheWheels) {
   const StaticLoadCase s;
   const double r0 = geometry().solve(0.0).left.first.rolling_radius_m;
-  for (double y : {0.0030123, 0.0065123}) {  // between table nodes: the table slopes mirror too
+  for (double y : {0.0030123, 0.0065123}) {  // clear of nodes and midpoints: the nearest node mirrors too
     SCOPED_TRACE("y = " + std::to_string(y * 1e3) + " mm");
     WheelsetMotion a = rollingAt(y, kSpeed / r0), b = rollingAt(-y, kSpeed / r0);
     a.position[2] -= 1e-5;  // loaded
@@ -291,7 +291,7 @@ TEST(WheelsetRailContact, SameInATurnedCantedTrackFrame) {
   // track frame and the wheelset's motion together turns the forces with them.
   const StaticLoadCase s;
   const double r0 = geometry().solve(0.0).left.first.rolling_radius_m;
-  WheelsetMotion local = rollingAt(0.0042123, 1.001 * kSpeed / r0);  // off a table node (the slopes)
+  WheelsetMotion local = rollingAt(0.0042123, 1.001 * kSpeed / r0);  // clear of a midpoint between nodes
   local.position[2] -= 1e-5;
   local.velocity[1] = 0.02;
   local.angular_velocity += SimTK::Vec3(0.01, 0.0, 0.03);
