@@ -28,7 +28,7 @@ TEST(FreeWheelsetOscillation, WavelengthIsKlingels) {
   FreeWheelsetSettings s;
   s.friction = {dry, dry};
   s.duration_s = 7.2;  // three whole cycles after the first half-cycle
-  s.accuracy = 1e-4;   // 1e-6 gives the same wavelength to 3·10⁻⁵ (at 2.7 times the steps)
+  s.accuracy = 1e-4;   // 1e-6 gives the same wavelength to 5·10⁻⁴ (at 2.2 times the steps)
   const FreeWheelsetRun run = simulateFreeWheelset(table, s);
 
   // Zero crossings of y (linear between samples) and the distance travelled at each.
