@@ -75,7 +75,7 @@ TableContactPoint blend(const TableContactPoint& p, const TableContactPoint& q, 
 WheelsetContactTable::WheelsetContactTable(const ContactGeometry& geometry, double half_range_m,
                                            double step_m, double reference_load_N,
                                            const HertzMaterial& material)
-    : reference_load_N_(reference_load_N) {
+    : geometry_(geometry), reference_load_N_(reference_load_N) {
   const auto start = std::chrono::steady_clock::now();
   if (!(half_range_m > 0.0) || !(step_m > 0.0) || !(step_m <= half_range_m) || !(reference_load_N > 0.0)) {
     std::ostringstream msg;

@@ -53,6 +53,8 @@ class WheelsetContactTable {
   double step_m() const { return step_m_; }
   double referenceLoad_N() const { return reference_load_N_; }
   const std::vector<TableEntry>& entries() const { return entries_; }
+  /// The profile pair and its placement the table was built from (for exact gaps at a pose).
+  const ContactGeometry& geometry() const { return geometry_; }
   /// Wall time the constructor took [s].
   double buildTime_s() const { return build_time_s_; }
 
@@ -60,6 +62,7 @@ class WheelsetContactTable {
   static void semiAxesAt(const TableContactPoint& p, double reference_load_N, double load_N, double& a, double& b);
 
  private:
+  ContactGeometry geometry_;
   std::vector<TableEntry> entries_;
   double half_range_m_ = 0.0, step_m_ = 0.0, reference_load_N_ = 0.0, build_time_s_ = 0.0;
 };

@@ -15,6 +15,9 @@ namespace {
 
 using SimTK::Vec3;
 
+/// Table nodes on each side of the nearest one whose points are candidates (±0.1 mm at the default step).
+constexpr long kCandidateNodes = 2;
+
 Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
 }  // namespace
@@ -45,15 +48,10 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         << table.halfRange_m() * 1e3 << " mm): flange climb or derailment";
     throw SimulationError(msg.str());
   }
-  // The table node nearest to y: each point's gap is taken there and carried to y along that
-  // point's own surface slope (−tanγ per metre to the left for the left wheel, +tanγ for the
-  // right), so the lateral stiffness and damping of a point are its normal ones projected
-  // (k_n·sin²γ), never the rigid geometry's steep kinks between two nodes (the jump to the
-  // flange root changes the rigid roll by 3.6 mrad within 0.1 mm).
+  // The table node nearest to y (the candidate points come from it and its neighbours).
   const auto& nodes = table.entries();
-  const std::size_t nearest = static_cast<std::size_t>(std::clamp(
-      std::lround((y + table.halfRange_m()) / table.step_m()), 0L, static_cast<long>(nodes.size()) - 1));
-  const TableEntry& node = nodes[nearest];
+  const long nearest = std::clamp(std::lround((y + table.halfRange_m()) / table.step_m()), 0L,
+                                  static_cast<long>(nodes.size()) - 1);
 
   // Rates relative to the track: the frame turns at angular_rate_per_m per metre travelled.
   const Vec3 frame_rate = toVec3(frame.angular_rate_per_m) * SimTK::dot(v, t);
@@ -68,15 +66,46 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // + left
     WheelRailResult& wheel = out.wheels[side];
-    for (int k = 0; k < 2; ++k) {
-      const TableContactPoint& tp = entry.points[side][k];
-      if (!tp.present) continue;
+    // Candidate points: those of the nodes within ±kCandidateNodes of y, one per region of the
+    // wheel (points within 1 mm of each other on the wheel profile are one region, described by
+    // the interpolated entry where it has that point, else by the nearest node that does), each
+    // with its exact vertical gap at the wheelset's actual pose (ContactGeometry::verticalGap).
+    // The two lowest carry. So a jump of the rigid pose between two nodes (the S1002 flank,
+    // docs/wheel_rail_contact.md) never turns into a jump of a gap: gaps are continuous in the pose.
+    struct Candidate {
+      const TableContactPoint* point;
+      double node_distance, gap;
+    };
+    std::array<Candidate, 2 * (2 * kCandidateNodes + 1)> candidates{};
+    int count = 0;
+    for (long j = std::max(0L, nearest - kCandidateNodes);
+         j <= std::min(static_cast<long>(nodes.size()) - 1, nearest + kCandidateNodes); ++j)
+      for (const TableContactPoint& p : nodes[j].points[side]) {
+        if (!p.present) continue;
+        const double distance = std::abs(nodes[j].lateral_displacement_m - y);
+        int c = 0;
+        while (c < count && std::abs(candidates[c].point->wheel_profile_y_m - p.wheel_profile_y_m) >= 1e-3) ++c;
+        if (c == count) candidates[count++] = {&p, distance, 0.0};
+        else if (distance < candidates[c].node_distance) candidates[c] = {&p, distance, 0.0};
+      }
+    for (int c = 0; c < count; ++c) {
+      for (const TableContactPoint& e : entry.points[side])
+        if (e.present && std::abs(e.wheel_profile_y_m - candidates[c].point->wheel_profile_y_m) < 1e-3) {
+          candidates[c].point = &e;
+          break;
+        }
+      candidates[c].gap = table.geometry().verticalGap(side == 0 ? 1 : -1, y, out.roll_rad,
+                                                       candidates[c].point->wheel_profile_y_m) + out.height_m;
+    }
+    std::sort(candidates.begin(), candidates.begin() + count,
+              [](const Candidate& a, const Candidate& b) { return a.gap < b.gap; });
+    for (int k = 0; k < std::min(count, 2); ++k) {
+      if (!std::isfinite(candidates[k].gap)) continue;
+      const TableContactPoint& tp = *candidates[k].point;
       ContactPointResult& r = wheel.points[k];
       const double a_off = tp.axle_offset_m;
-      const TableContactPoint& at_node = node.points[side][k].present ? node.points[side][k] : tp;
-      const double surface_slope = -sign * std::tan(at_node.contact_angle_rad);  // d(gap)/dy at fixed height, roll
-      const double gap = (out.height_m - node.axle_height_m) + (out.roll_rad - node.roll_rad) * at_node.axle_offset_m +
-                         at_node.gap_m + surface_slope * (y - node.lateral_displacement_m);
+      const double surface_slope = -sign * std::tan(tp.contact_angle_rad);  // d(gap)/dy at fixed height, roll
+      const double gap = candidates[k].gap;
       const double gap_rate = height_rate + roll_rate * a_off + lateral_rate * surface_slope;
       const double penetration = settings.vertical_offset_m[side] - gap;
       const double cos_angle = std::cos(tp.contact_angle_rad), sin_angle = std::sin(tp.contact_angle_rad);
