@@ -460,6 +460,16 @@ ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) co
   return st;
 }
 
+WheelContactPoints ContactGeometry::pointsAt(int side, double y, double roll, double height) const {
+  const Search s = searchSide(side, y, roll);
+  WheelContactPoints out;
+  if (!std::isfinite(s.gap1)) return out;
+  out.first = describe(side, y, roll, height, s.u1, height + s.gap1);
+  if (std::isfinite(s.gap2) && s.gap2 - s.gap1 < geometry_.second_contact_tolerance_m)
+    out.second = describe(side, y, roll, height, s.u2, height + s.gap2);
+  return out;
+}
+
 std::vector<ContactState> ContactGeometry::table(double y_min, double y_max, double step) const {
   if (!(step > 0.0) || !(y_max >= y_min)) {
     throw ConfigError("contact table: needs y_max >= y_min and a positive step");

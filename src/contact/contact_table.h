@@ -70,6 +70,12 @@ class ContactGeometry {
   /// Vertical gap between the wheel point at profile coordinate u (from the taping line, + field
   /// side) of wheel `side` (+1 left, −1 right) and the rail below it, for the wheelset at lateral
   /// displacement y and roll with its axle at height 0 (add the axle height); +inf off the rail.
+  /// The contact points of wheel `side` (+1 left, −1 right) at an arbitrary pose — lateral
+  /// displacement y, roll, axle height above the rail tops — found as solve() finds them (the
+  /// wheel point of least vertical gap, and a second local minimum within the second-point
+  /// tolerance of it), with their gaps at this pose (negative: overlap). For the elastic contact
+  /// of a wheel pressed against its flange, where the rigid contact jumps.
+  WheelContactPoints pointsAt(int side, double y, double roll, double height) const;
   double verticalGap(int side, double y, double roll, double u) const {
     return wheelGap(side, y, std::cos(roll), std::sin(roll), u, wheel_.at(u), nullptr);
   }

@@ -75,7 +75,7 @@ TableContactPoint blend(const TableContactPoint& p, const TableContactPoint& q, 
 WheelsetContactTable::WheelsetContactTable(const ContactGeometry& geometry, double half_range_m,
                                            double step_m, double reference_load_N,
                                            const HertzMaterial& material)
-    : geometry_(geometry), reference_load_N_(reference_load_N) {
+    : geometry_(geometry), material_(material), reference_load_N_(reference_load_N) {
   const auto start = std::chrono::steady_clock::now();
   if (!(half_range_m > 0.0) || !(step_m > 0.0) || !(step_m <= half_range_m) || !(reference_load_N > 0.0)) {
     std::ostringstream msg;
@@ -138,6 +138,10 @@ bool WheelsetContactTable::lookup(double y, TableEntry& out) const {
     }
   }
   return true;
+}
+
+TableContactPoint WheelsetContactTable::describe(const ContactPoint& point, int side) const {
+  return tablePoint(point, side == 0 ? 1 : -1, geometry_.geometry().tapingLineHalfSpacing(), reference_load_N_, material_);
 }
 
 void WheelsetContactTable::semiAxesAt(const TableContactPoint& p, double reference_load_N, double load_N,

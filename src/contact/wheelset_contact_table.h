@@ -53,6 +53,9 @@ class WheelsetContactTable {
   double step_m() const { return step_m_; }
   double referenceLoad_N() const { return reference_load_N_; }
   const std::vector<TableEntry>& entries() const { return entries_; }
+  /// A contact point found at run time (ContactGeometry::pointsAt) with its Hertz and Kalker data
+  /// at the table's reference load, as the table's own points have them; side 0 left, 1 right.
+  TableContactPoint describe(const ContactPoint& point, int side) const;
   /// The profile pair and its placement the table was built from (for exact gaps at a pose).
   const ContactGeometry& geometry() const { return geometry_; }
   /// Wall time the constructor took [s].
@@ -63,6 +66,7 @@ class WheelsetContactTable {
 
  private:
   ContactGeometry geometry_;
+  HertzMaterial material_;
   std::vector<TableEntry> entries_;
   double half_range_m_ = 0.0, step_m_ = 0.0, reference_load_N_ = 0.0, build_time_s_ = 0.0;
 };

@@ -17,6 +17,8 @@ using SimTK::Vec3;
 
 /// Table nodes on each side of the nearest one whose points are candidates (±0.1 mm at the default step).
 constexpr long kCandidateNodes = 2;
+/// A wheel whose lowest candidate is steeper than this is searched at its actual pose (20°).
+constexpr double kOnlineSearchAngle_rad = 0.349;
 
 Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
@@ -99,6 +101,20 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     }
     std::sort(candidates.begin(), candidates.begin() + count,
               [](const Candidate& a, const Candidate& b) { return a.gap < b.gap; });
+    // A wheel on its flange root or flange: the rigid table skips the part of the flange between
+    // root and flank (its rigid contact jumps across it), where a wheel pressed against the rail
+    // touches elastically; search the wheel's profile at the actual pose instead.
+    std::array<TableContactPoint, 2> online{};
+    if (count == 0 || candidates[0].point->contact_angle_rad > kOnlineSearchAngle_rad) {
+      const WheelContactPoints found = table.geometry().pointsAt(side == 0 ? 1 : -1, y, out.roll_rad, out.height_m);
+      count = 0;
+      for (const ContactPoint* p : {&found.first, &found.second})
+        if (p->present) {
+          online[count] = table.describe(*p, side);
+          candidates[count] = {&online[count], 0.0, p->gap_m};
+          ++count;
+        }
+    }
     for (int k = 0; k < std::min(count, 2); ++k) {
       if (!std::isfinite(candidates[k].gap)) continue;
       const TableContactPoint& tp = *candidates[k].point;
