@@ -4,10 +4,14 @@
 // straight line with a circle (distance of the crown's centre from the cone's generator);
 // the harmonic linearisation of Δr = c·y³ (λ = 3cŷ²/8); symmetry of the S1002/UIC60 pair;
 // its rolling radius at y = 0 from the raw table; the flange contact between the flangeway
-// clearances at the wheel's and the rail's measuring heights.
+// clearances at the wheel's and the rail's measuring heights; over ±12 mm the rigid pose (no
+// overlap anywhere on either wheel, both wheels touching) moves no faster than a 75° contact
+// allows except where it touches a flank, and where it jumps it is the lowest pose at which
+// both wheels touch, found by a brute-force scan of roll and of every wheel point.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -207,6 +211,133 @@ TEST(ContactTable, S1002Uic60FlangeContactAtTheFlangewayClearance) {
   EXPECT_LT(y_flange, c14);
   std::printf("flange contact at y = %.2f mm (clearances %.2f / %.2f mm)\n", y_flange * 1e3,
               c10 * 1e3, c14 * 1e3);
+}
+
+// Touch height of one wheel (the axle height at which it just touches its rail) by brute
+// force: the least vertical gap over wheel points every `du` from the flange back to the
+// field side, at axle height 0. Also the wheel coordinate of that point.
+double bruteTouchHeight(const ContactGeometry& geo, int side, double y, double roll, double du,
+                        double* u_at = nullptr) {
+  double least = INFINITY, u_least = NAN;
+  for (double u = -0.069; u <= 0.060; u += du) {
+    const double g = geo.verticalGap(side, y, roll, u);
+    if (g < least) {
+      least = g;
+      u_least = u;
+    }
+  }
+  if (u_at) *u_at = u_least;
+  return -least;
+}
+
+// The lowest axle height at which both wheels touch, by brute force: h_left − h_right on a
+// roll grid over ±`half` around `centre` (every wheel point each 0.01 mm), each sign change
+// refined by bisection. NaN if there is none.
+double bruteLowestTwoWheelHeight(const ContactGeometry& geo, double y, double centre, double half,
+                                 double* roll_out) {
+  auto F = [&](double r) {
+    return bruteTouchHeight(geo, +1, y, r, 1e-5) - bruteTouchHeight(geo, -1, y, r, 1e-5);
+  };
+  double lowest = NAN;
+  const double step = 1e-4;
+  double a = centre - half, fa = F(a);
+  for (double b = a + step; b <= centre + half + 1e-12; b += step) {
+    const double fb = F(b);
+    if ((fa > 0.0) != (fb > 0.0)) {
+      double lo = a, hi = b, flo = fa;
+      for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi), fm = F(mid);
+        if ((fm > 0.0) == (flo > 0.0)) {
+          lo = mid;
+          flo = fm;
+        } else {
+          hi = mid;
+        }
+      }
+      const double r = 0.5 * (lo + hi);
+      const double h = bruteTouchHeight(geo, +1, y, r, 1e-5);
+      if (!(h >= lowest)) {
+        lowest = h;
+        *roll_out = r;
+      }
+    }
+    a = b;
+    fa = fb;
+  }
+  return lowest;
+}
+
+TEST(ContactTable, S1002Uic60RigidPoseIsContinuousExceptOnTheFlankAndLowest) {
+  const ContactGeometry geo = standardPair();
+  const double dy = 1e-5;
+  const std::vector<ContactState> t = geo.table(-0.012, 0.012, dy);
+  ASSERT_EQ(t.size(), 2401u);
+  // Neighbours: a contact at angle δ lifts the wheel by tan δ·Δy; 75° bounds the S1002 flank
+  // (70°) with the roll's share. Roll over the contact spacing (2 × 0.75 m).
+  const double height_bound = std::tan(75.0 * M_PI / 180.0) * dy + 1e-6;
+  const double roll_bound = height_bound / 1.5;
+  std::vector<std::size_t> fast;  // steps beyond the bounds
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double dh = std::abs(t[i].axle_height_m - t[i - 1].axle_height_m);
+    const double dr = std::abs(t[i].roll_rad - t[i - 1].roll_rad);
+    if (dh > height_bound || dr > roll_bound) fast.push_back(i);
+  }
+  // No overlap anywhere on either wheel and both wheels touching, at every 8th pose and at both
+  // ends of every fast step (wheel points every 0.02 mm: the least gap between them is
+  // above the true one by at most ~1e-7 m).
+  std::vector<std::size_t> check;
+  for (std::size_t i = 0; i < t.size(); i += 8) check.push_back(i);
+  for (std::size_t i : fast) {
+    check.push_back(i - 1);
+    check.push_back(i);
+  }
+  for (std::size_t i : check) {
+    const ContactState& s = t[i];
+    for (int side : {+1, -1}) {
+      double u = 0.0;
+      const double touch = bruteTouchHeight(geo, side, s.lateral_displacement_m, s.roll_rad, 2e-5, &u);
+      EXPECT_LE(touch - s.axle_height_m, 1e-9) << "overlap at y = " << s.lateral_displacement_m << " side " << side;
+      EXPECT_GT(touch - s.axle_height_m, -1e-6) << "wheel off at y = " << s.lateral_displacement_m << " side " << side;
+    }
+  }
+  // Fast steps only where a wheel touches on the flank side of its flange root (steeper than
+  // 50°: there the flank's normal passes near the other wheel's contact, so h_left − h_right
+  // hardly changes with roll and the roll, and with it the height, moves many times faster
+  // than the contact angle alone would make it), as many on either side, and a single jump of
+  // more than 0.5 mm on each.
+  int left = 0, right = 0, jumps = 0;
+  for (std::size_t i : fast) {
+    const ContactState& s = std::abs(t[i].lateral_displacement_m) > std::abs(t[i - 1].lateral_displacement_m) ? t[i] : t[i - 1];
+    const double angle = std::max(s.left.first.contact_angle_rad, s.right.first.contact_angle_rad);
+    EXPECT_GT(angle, 50.0 * M_PI / 180.0) << "fast step at y = " << s.lateral_displacement_m;
+    (s.lateral_displacement_m > 0.0 ? left : right) += 1;
+    if (std::abs(t[i].axle_height_m - t[i - 1].axle_height_m) > 5e-4) ++jumps;
+  }
+  EXPECT_EQ(left, right);
+  EXPECT_EQ(jumps, 2);
+  // The largest jump (either side): at both ends, the reported pose is the lowest at which
+  // both wheels touch within ±6 mrad of it.
+  std::size_t worst = 0;
+  for (std::size_t i : fast) {
+    if (t[i].lateral_displacement_m < 0.0 &&
+        (worst == 0 || std::abs(t[i].axle_height_m - t[i - 1].axle_height_m) >
+                           std::abs(t[worst].axle_height_m - t[worst - 1].axle_height_m))) {
+      worst = i;
+    }
+  }
+  ASSERT_GT(worst, 0u);
+  for (std::size_t i : {worst - 1, worst}) {
+    const ContactState& s = t[i];
+    double roll = NAN;
+    const double lowest = bruteLowestTwoWheelHeight(geo, s.lateral_displacement_m, s.roll_rad, 6e-3, &roll);
+    ASSERT_TRUE(std::isfinite(lowest));
+    EXPECT_NEAR(s.axle_height_m, lowest, 1e-7) << "y = " << s.lateral_displacement_m;
+    EXPECT_NEAR(s.roll_rad, roll, 1e-6) << "y = " << s.lateral_displacement_m;
+  }
+  std::printf("fast steps: %zu; largest jump from y = %.2f to %.2f mm: height %+.3f mm, roll %+.3f mrad\n",
+              fast.size(), t[worst - 1].lateral_displacement_m * 1e3, t[worst].lateral_displacement_m * 1e3,
+              (t[worst].axle_height_m - t[worst - 1].axle_height_m) * 1e3,
+              (t[worst].roll_rad - t[worst - 1].roll_rad) * 1e3);
 }
 
 TEST(ContactTable, OffTheRailIsAnError) {
