@@ -340,6 +340,24 @@ TEST(ContactTable, S1002Uic60RigidPoseIsContinuousExceptOnTheFlankAndLowest) {
               (t[worst].roll_rad - t[worst - 1].roll_rad) * 1e3);
 }
 
+TEST(ContactTable, S1002Uic60RigidPoseIsTheLowestWhereSeveralRollsTouch) {
+  // Just inside the flange contact three rolls let both wheels touch (two on the flank, one
+  // on the flange root); the search, warm or cold, must return the lowest.
+  const ContactGeometry geo = standardPair();
+  for (double y : {-6.2e-3, 6.203e-3}) {
+    double roll = NAN;
+    const ContactState cold = geo.solve(y);
+    const double lowest = bruteLowestTwoWheelHeight(geo, y, cold.roll_rad, 5e-3, &roll);
+    ASSERT_TRUE(std::isfinite(lowest)) << y;
+    EXPECT_NEAR(cold.axle_height_m, lowest, 1e-7) << "y = " << y;
+    EXPECT_NEAR(cold.roll_rad, roll, 1e-6) << "y = " << y;
+    // Warm-started from a pose on the flank further out (a table built inwards).
+    const ContactState outer = geo.solve(y * 1.01);
+    const ContactState warm = geo.solve(y, outer);
+    EXPECT_NEAR(warm.roll_rad, cold.roll_rad, 1e-12) << "y = " << y;
+  }
+}
+
 TEST(ContactTable, OffTheRailIsAnError) {
   const ContactGeometry geo(cone(), crown(), coneGeometry(true));
   EXPECT_THROW(geo.solve(0.05), SimulationError);
