@@ -421,19 +421,27 @@ ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) co
       return c;
     };
     if (flangingSteep(roll)) {
-      double lowest = roll;
-      double prev = roll, fprev = 0.0;
-      for (int step = 1; step < 4 * static_cast<int>(kMaxRollRad / kLowerRootStepRad); ++step) {
-        const double next = roll + lowering * kLowerRootStepRad * step;
+      // From each root found, F just beyond it (1e-9 rad) in the lowering direction, then
+      // steps: a sign change between two samples is the next root, from which the march
+      // starts again (so a root that a sample happens to hit is not stepped over).
+      double lowest = roll, origin = roll;
+      double prev = origin + lowering * 1e-9, fprev = heights(prev, &L, &R);
+      const int max_steps = static_cast<int>(2.0 * kMaxRollRad / kLowerRootStepRad);
+      for (int step = 1, total = 0; step <= max_steps && total < 4 * max_steps; ++step, ++total) {
+        const double next = origin + lowering * kLowerRootStepRad * step;
         if (!(std::abs(next) < kMaxRollRad)) break;
         const double fnext = heights(next, &L, &R);
         const bool steep = flangingSteep(next);
-        if (fprev != 0.0 && (fnext > 0.0) != (fprev > 0.0)) {
-          lowest = refineRoot(prev, fprev, next, fnext);
+        if ((fnext > 0.0) != (fprev > 0.0)) {
+          lowest = origin = refineRoot(prev, fprev, next, fnext);
+          prev = origin + lowering * 1e-9;
+          fprev = heights(prev, &L, &R);
+          step = 0;
+          continue;
         }
-        // Past a root F falls (right flanging: rises for left flanging) in the lowering
-        // direction; once the flanging wheel touches gently with F of that sign, no
-        // further root follows.
+        // Past the lowest root F falls (right flanging; rises for left flanging) in the
+        // lowering direction; once the flanging wheel touches gently with F of that sign,
+        // no further root follows.
         if (!steep && lowering * fnext < 0.0) break;
         prev = next;
         fprev = fnext;
