@@ -329,7 +329,8 @@ ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) co
                       nearby->roll_rad, &roll);
   }
   if (geometry_.rigid_roll && !followed) {
-    // F(roll) = h_left − h_right decreases with roll (rolling lifts the left wheel); it is
+    // F(roll) = h_left − h_right is positive at −0.06 rad and negative at +0.06 rad (rolling
+    // lifts the left wheel) and falls with roll except on a steep flank (below); it is
     // continuous but kinked where the contact jumps: regula falsi with the Illinois
     // modification keeps the bracket and converges superlinearly on the smooth pieces.
     double a = -kMaxRollRad, b = kMaxRollRad;

@@ -4,8 +4,8 @@
 // (mirrored, inclined, at gauge) in the track; the rigid contact search (for each lateral
 // displacement y, the roll angle and height at which both wheels touch their rails, the
 // contact at the minimum vertical gap); the second (flange or tread) contact point when its
-// gap is within a tolerance; the same search warm-started from the contact at a nearby y;
-// the contact table over y; and the equivalent conicity from the
+// gap is within a tolerance; the same search warm-started from a nearby y; the choice of the lowest pose where several rolls let both
+// wheels touch; the contact table over y; and the equivalent conicity from the
 // table's Δr function by harmonic linearisation.
 // 2-D: everything in the plane of the axle (no yaw angle, so no longitudinal contact-point
 // shift). Track frame: y left, z up, z = 0 at the rail tops, origin on the track centre line.
@@ -53,17 +53,22 @@ class ContactGeometry {
  public:
   ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail, WheelsetTrackGeometry geometry);
 
-  /// The rigid contact at lateral displacement y (throws SimulationError if no contact exists
-  /// inside the profiles' ranges).
+  /// The rigid contact at lateral displacement y: the lowest axle height at which both wheels
+  /// touch (where a wheel touches its flank several rolls may let both touch; the wheelset
+  /// under its load rests in the lowest). Throws SimulationError if no contact exists inside
+  /// the profiles' ranges.
   ContactState solve(double lateral_displacement_m) const;
   /// The same contact, warm-started from the contact at a nearby y (a table's previous
   /// entry): the roll is first found by following each wheel's contact point from `nearby`
   /// (local minima only, no scan of the wheel), then checked by the full search at that roll;
-  /// where the contact has jumped, the bracketed search runs from around `nearby`'s roll. The
-  /// root is unique, so the result is solve()'s to the search's tolerance.
+  /// where the contact has jumped, the bracketed search runs from around `nearby`'s roll and
+  /// then looks for lower poses as solve() does. Outwards (|y| above `nearby`'s) the followed
+  /// lowest pose stays the lowest, so a table built from the centre outwards equals solve()'s
+  /// to the search's tolerance; inwards the search for lower poses always runs.
   ContactState solve(double lateral_displacement_m, const ContactState& nearby) const;
 
-  /// solve() from y_min to y_max in steps of `step` (both ends included).
+  /// solve() from y_min to y_max in steps of `step` (both ends included), computed from the
+  /// entry nearest the centre outwards, each warm-started from its inner neighbour.
   std::vector<ContactState> table(double y_min_m, double y_max_m, double step_m) const;
 
   const WheelsetTrackGeometry& geometry() const { return geometry_; }
