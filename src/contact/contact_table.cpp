@@ -380,9 +380,11 @@ ContactState ContactGeometry::solveFrom(double y, const ContactState* nearby) co
   // inwards a lower one can appear (the lowest family is born at a fold), so look for it.
   const bool inwards = nearby && std::abs(y) < std::abs(nearby->lateral_displacement_m);
   if (geometry_.rigid_roll && (!followed || inwards)) {
-    // F is not monotonic where a wheel touches on a flank steeper than the angle at which
-    // the flank's normal passes through the other wheel's contact point (h_left and h_right
-    // then fall together with roll; S1002's 70° flank on 60E1 at 1:40 is just beyond it):
+    // A contact at (Y, Z) from the centre with surface slope m changes its touch height by
+    // dh/dφ = −(Y + m·Z) (minus where its normal crosses the axle's horizontal), so F falls
+    // with roll only while the right contact's normal crosses that horizontal to the right
+    // of the left one's. On a flank steeper than that (≈ 69.4° for the S1002's 70° flank on
+    // 60E1 at 1:40) h_left and h_right fall together with roll and F is not monotonic:
     // there several rolls let both wheels touch, and the root found above may be any of
     // them. The wheelset under its load rests in the lowest: the one furthest in the
     // direction of roll that lowers the wheel on its tread (its touch height falls with that
