@@ -4,9 +4,10 @@
 // (mirrored, inclined, at gauge) in the track; the rigid contact search (for each lateral
 // displacement y, the roll angle and height at which both wheels touch their rails, the
 // contact at the minimum vertical gap); the second (flange or tread) contact point when its
-// gap is within a tolerance; the same search warm-started from a nearby y; the choice of the lowest pose where several rolls let both
-// wheels touch; the contact table over y; and the equivalent conicity from the
-// table's Δr function by harmonic linearisation.
+// gap is within a tolerance; the same search warm-started from a nearby y; the choice of the
+// lowest pose where several rolls let both wheels touch; the search at an arbitrary pose (for
+// an elastic contact); the contact table over y; and the equivalent conicity from the table's
+// Δr function by harmonic linearisation.
 // 2-D: everything in the plane of the axle (no yaw angle, so no longitudinal contact-point
 // shift). Track frame: y left, z up, z = 0 at the rail tops, origin on the track centre line.
 #pragma once
