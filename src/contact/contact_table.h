@@ -82,6 +82,11 @@ class ContactGeometry {
   /// tolerance of it), with their gaps at this pose (negative: overlap). For the elastic contact
   /// of a wheel pressed against its flange, where the rigid contact jumps.
   WheelContactPoints pointsAt(int side, double y, double roll, double height) const;
+  /// The wheel point at profile coordinate u described at an arbitrary pose (its rail point,
+  /// contact angle, radius, curvatures, and its vertical gap at this pose).
+  ContactPoint pointAt(int side, double y, double roll, double height, double u) const {
+    return describe(side, y, roll, height, u, verticalGap(side, y, roll, u) + height);
+  }
   double verticalGap(int side, double y, double roll, double u) const {
     return wheelGap(side, y, std::cos(roll), std::sin(roll), u, wheel_.at(u), nullptr);
   }

@@ -19,6 +19,9 @@ using SimTK::Vec3;
 constexpr long kCandidateNodes = 2;
 /// A wheel whose lowest candidate is steeper than this is searched at its actual pose (20°).
 constexpr double kOnlineSearchAngle_rad = 0.349;
+/// The overlap of a flanging wheel is sampled this finely, this far each way (±10 mm).
+constexpr double kOverlapStep_m = 1e-4;
+constexpr int kOverlapSamples = 100;
 
 Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
@@ -106,14 +109,36 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     // touches elastically; search the wheel's profile at the actual pose instead.
     std::array<TableContactPoint, 2> online{};
     if (count == 0 || candidates[0].point->contact_angle_rad > kOnlineSearchAngle_rad) {
-      const WheelContactPoints found = table.geometry().pointsAt(side == 0 ? 1 : -1, y, out.roll_rad, out.height_m);
+      const ContactGeometry& geometry = table.geometry();
+      const int side_sign = side == 0 ? 1 : -1;
+      const WheelContactPoints found = geometry.pointsAt(side_sign, y, out.roll_rad, out.height_m);
       count = 0;
-      for (const ContactPoint* p : {&found.first, &found.second})
-        if (p->present) {
-          online[count] = table.describe(*p, side);
-          candidates[count] = {&online[count], 0.0, p->gap_m};
-          ++count;
-        }
+      for (const ContactPoint* p : {&found.first, &found.second}) {
+        if (!p->present) continue;
+        // The overlap around the point of least gap, sampled every 0.1 mm of the wheel profile:
+        // the normal force follows the deepest penetration (continuous in the pose), its
+        // point, direction and patch data the overlap's centroid weighted by penetration^1.5,
+        // which moves smoothly where the least-gap point itself jumps (a near-conformal root).
+        const double offset = settings.vertical_offset_m[side];
+        double weight = 0.0, moment = 0.0;
+        for (int direction : {-1, 1})
+          for (int k = direction < 0 ? 0 : 1; k <= kOverlapSamples; ++k) {
+            const double u = p->wheel_profile_y_m + direction * k * kOverlapStep_m;
+            const double penetration = offset - (geometry.verticalGap(side_sign, y, out.roll_rad, u) + out.height_m);
+            if (!(penetration > 0.0)) break;
+            const double w = penetration * std::sqrt(penetration);
+            weight += w;
+            moment += w * u;
+          }
+        const ContactPoint centroid =
+            weight > 0.0 ? geometry.pointAt(side_sign, y, out.roll_rad, out.height_m, moment / weight) : *p;
+        if (count > 0 && weight > 0.0 &&
+            std::abs(centroid.wheel_profile_y_m - online[0].wheel_profile_y_m) < kOverlapSamples * kOverlapStep_m)
+          continue;  // the second minimum lies in the first one's overlap
+        online[count] = table.describe(centroid, side);
+        candidates[count] = {&online[count], 0.0, p->gap_m};
+        ++count;
+      }
     }
     for (int k = 0; k < std::min(count, 2); ++k) {
       if (!std::isfinite(candidates[k].gap)) continue;
