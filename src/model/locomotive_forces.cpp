@@ -5,21 +5,11 @@
 
 #include "control/slip_estimator.h"
 #include "core/units.h"
+#include "model/body_force.h"
 
 namespace locosim {
-namespace {
-
 using SimTK::SpatialVec;
 using SimTK::Vec3;
-
-/// Adds force F (ground frame) acting at offset r from the body origin (ground frame).
-inline void addForce(SimTK::Vector_<SpatialVec>& forces, SimTK::MobilizedBodyIndex index, const Vec3& r, const Vec3& F) {
-  SpatialVec& f = forces[index];
-  f[0] += r % F;
-  f[1] += F;
-}
-
-}  // namespace
 
 LocomotiveForces::LocomotiveForces(const LocomotiveDescription& description, const LocomotiveForceSettings& settings,
                                    std::vector<SimTK::MobilizedBody> bodies, SimTK::MobilizedBody train,
@@ -111,7 +101,7 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
                                          settings_.patch, friction);
       wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, std::fabs(F2 - F) / ds, condition};
       // Force at the contact point below the wheel centre = force at the centre + moment.
-      addForce(forces, index, r, Vec3(F, 0, Q));
+      addForceAt(forces, index, r, Vec3(F, 0, Q));
       forces[index][0] += Vec3(0, -radius_ * F, 0);
     }
     // Motor torque on the wheelset; reaction through the nose (or the frame) on the bogie.
@@ -122,9 +112,9 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
     const double nose = description_.motors()[axle].nose_x_m;
     if (nose != 0.0) {
       const double F_nose = T / nose;
-      addForce(forces, index, Vec3(0), Vec3(0, 0, -F_nose));
+      addForceAt(forces, index, Vec3(0), Vec3(0, 0, -F_nose));
       const Vec3 nose_point = X[body].p() + X[bogie].R() * Vec3(nose, 0, 0);
-      addForce(forces, bogie_index, nose_point - X[bogie].p(), Vec3(0, 0, F_nose));
+      addForceAt(forces, bogie_index, nose_point - X[bogie].p(), Vec3(0, 0, F_nose));
     } else {
       forces[bogie_index][0] += Vec3(0, -T, 0);
     }
@@ -136,11 +126,11 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
   const double gap_rate = (v[carbody] + w[carbody] % rc)[0] - train_.getBodyOriginVelocity(state)[0];
   const CouplerData& coupler = description_.coupler();
   coupler_force_ = coupler.stiffness_N_per_m * gap + coupler.damping_Ns_per_m * gap_rate;
-  addForce(forces, bodies_[carbody].getMobilizedBodyIndex(), rc, Vec3(-coupler_force_, 0, 0));
+  addForceAt(forces, bodies_[carbody].getMobilizedBodyIndex(), rc, Vec3(-coupler_force_, 0, 0));
   forces[train_.getMobilizedBodyIndex()][1] += Vec3(coupler_force_, 0, 0);
   // Running resistances: the locomotive's at rail level under the carbody centre.
   locomotive_resistance_ = settings_.locomotive_resistance.propulsion(v[carbody][0]);
-  addForce(forces, bodies_[carbody].getMobilizedBodyIndex(), X[carbody].R() * Vec3(0), Vec3(-locomotive_resistance_, 0, 0));
+  addForceAt(forces, bodies_[carbody].getMobilizedBodyIndex(), X[carbody].R() * Vec3(0), Vec3(-locomotive_resistance_, 0, 0));
   train_resistance_ = settings_.train_resistance.propulsion(train_.getBodyOriginVelocity(state)[0]);
   forces[train_.getMobilizedBodyIndex()][1] += Vec3(-train_resistance_, 0, 0);
 }

@@ -9,6 +9,7 @@
 #include "core/errors.h"
 #include "core/units.h"
 #include "model/locomotive_forces.h"
+#include "model/mechanics_channels.h"
 #include "model/rigid_body_mass.h"
 
 namespace locosim {
@@ -20,11 +21,10 @@ constexpr int kBodies = 9;  // carbody, 2 bogies, 6 wheelsets (LocomotiveDescrip
 /// The per-body and per-element channels of the planar model.
 struct PlanarChannels {
   int body_x, body_z, body_pitch, body_vx, body_vz, body_pitch_rate, body_ax, body_az, body_pitch_acceleration;
-  int element_force, element_extension, element_rate;
+  std::unique_ptr<ElementChannels> elements;
 
   PlanarChannels(ChannelLayout& l, const LocomotiveDescription& d) {
-    Coordinate body{"body", "rigid body (URDF link): carbody, bogies, wheelsets of axles 1…6", {}, {}};
-    for (const RigidBodyData& b : d.bodies()) body.labels.push_back(b.link);
+    const Coordinate body = bodyCoordinate(d);
     const int nb = body.size();
     l.addCoordinate(body);
     body_x = l.add({"/bodies/x", "body", nb, "m", "body frame origin, longitudinal position (rest position + distance travelled)"});
@@ -40,19 +40,16 @@ struct PlanarChannels {
     body_pitch_acceleration = l.add({"/bodies/pitch_acceleration", "body", nb, "rad/s^2",
                                      "angular acceleration about +y (a wheelset's spin acceleration)"});
 
-    Coordinate element{"element", "suspension or traction-rod element (spring and damper in parallel), named by the model file", {}, {}};
-    for (const AxialSpringDamper& s : d.springs()) element.labels.push_back(s.name);
-    const int ne = element.size();
-    l.addCoordinate(element);
-    element_force = l.add({"/suspension/force", "element", ne, "N",
-                           "element force, static preload included: vertical elements tension positive (the springs "
-                           "carrying the weight are negative); longitudinal elements (guidance, shear, traction rods) "
-                           "positive when the lower body (wheelset, bogie) pushes the upper one (bogie, carbody) forward"});
-    element_extension = l.add({"/suspension/extension", "element", ne, "m",
-                               "deflection from the static equilibrium geometry: vertical elements lengthening positive; "
-                               "longitudinal elements the lower body forward of the upper one positive; "
-                               "force = static force + stiffness*extension + damping*extension_rate"});
-    element_rate = l.add({"/suspension/extension_rate", "element", ne, "m/s", "time derivative of /suspension/extension"});
+    std::vector<std::string> names;
+    for (const AxialSpringDamper& s : d.springs()) names.push_back(s.name);
+    elements = std::make_unique<ElementChannels>(
+        l, "suspension or traction-rod element (spring and damper in parallel), named by the model file", std::move(names),
+        "element force, static preload included: vertical elements tension positive (the springs "
+        "carrying the weight are negative); longitudinal elements (guidance, shear, traction rods) "
+        "positive when the lower body (wheelset, bogie) pushes the upper one (bogie, carbody) forward",
+        "deflection from the static equilibrium geometry: vertical elements lengthening positive; "
+        "longitudinal elements the lower body forward of the upper one positive; "
+        "force = static force + stiffness*extension + damping*extension_rate");
   }
 };
 
@@ -167,12 +164,7 @@ class PlanarMechanics : public LocomotiveMechanics {
       row[lc.body_ax + b] = udot[k + 1];
       row[lc.body_az + b] = udot[k + 2];
     }
-    const std::vector<ElementReading>& elements = contact_->elementReadings();
-    for (std::size_t e = 0; e < elements.size(); ++e) {
-      row[lc.element_force + e] = elements[e].force_N;
-      row[lc.element_extension + e] = elements[e].extension_m;
-      row[lc.element_rate + e] = elements[e].extension_rate_m_s;
-    }
+    lc.elements->write(row, contact_->elementReadings());
   }
 
 

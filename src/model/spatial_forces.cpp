@@ -7,21 +7,11 @@
 #include "core/creep_step_guard.h"
 #include "core/errors.h"
 #include "core/units.h"
+#include "model/body_force.h"
 
 namespace locosim {
-namespace {
-
 using SimTK::SpatialVec;
 using SimTK::Vec3;
-
-/// Adds force F (ground frame) acting at offset r from the body origin (ground frame).
-inline void addForce(SimTK::Vector_<SpatialVec>& forces, SimTK::MobilizedBodyIndex index, const Vec3& r, const Vec3& F) {
-  SpatialVec& f = forces[index];
-  f[0] += r % F;
-  f[1] += F;
-}
-
-}  // namespace
 
 SpatialForces::SpatialForces(const LocomotiveDescription& description, SpatialForceSettings settings,
                              std::shared_ptr<const TrackDesign> track, std::shared_ptr<const WheelsetContactTable> table,
@@ -136,9 +126,9 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
     if (nose != 0.0) {
       const Vec3 up = X[bogie].R().z().asVec3();
       const double F_nose = T / nose;
-      addForce(forces, index, Vec3(0), -F_nose * up);
+      addForceAt(forces, index, Vec3(0), -F_nose * up);
       const Vec3 nose_point = X[body].p() + X[bogie].R() * Vec3(nose, 0, 0);
-      addForce(forces, bogie_index, nose_point - X[bogie].p(), F_nose * up);
+      addForceAt(forces, bogie_index, nose_point - X[bogie].p(), F_nose * up);
     } else {
       forces[bogie_index][0] -= T * axle_axis;
     }
@@ -154,14 +144,14 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
   const double gap_rate = ~(v[carbody] + w[carbody] % rc) * tangent - train_.getOneU(state, 0);
   const CouplerData& coupler = description_.coupler();
   coupler_force_ = coupler.stiffness_N_per_m * gap + coupler.damping_Ns_per_m * gap_rate;
-  addForce(forces, carbody_index, rc, -coupler_force_ * tangent);
+  addForceAt(forces, carbody_index, rc, -coupler_force_ * tangent);
   const SimTK::MobilizedBodyIndex train_index = train_.getMobilizedBodyIndex();
   forces[train_index][1] += Vec3(coupler_force_, 0, 0);
   // Running resistances: the locomotive's at rail level under the carbody centre, along the
   // track there; the train's on its body, with its weight's component along the gradient.
   const Vec3 carbody_tangent = toSimTK(followers_[kAxles + 1].follow(X[carbody].p()).tangent());
   locomotive_resistance_ = settings_.locomotive_resistance.propulsion(~v[carbody] * carbody_tangent);
-  addForce(forces, carbody_index, Vec3(0), -locomotive_resistance_ * carbody_tangent);
+  addForceAt(forces, carbody_index, Vec3(0), -locomotive_resistance_ * carbody_tangent);
   train_resistance_ = settings_.train_resistance.propulsion(train_.getOneU(state, 0));
   const double g = track_->gradient(std::clamp(train_s, 0.0, track_->length()));
   train_weight_ = settings_.train_mass_kg * kGravity * g / std::sqrt(1.0 + g * g);

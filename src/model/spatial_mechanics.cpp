@@ -10,6 +10,7 @@
 #include "core/creep_step_guard.h"
 #include "core/errors.h"
 #include "core/units.h"
+#include "model/mechanics_channels.h"
 #include "model/rigid_body_mass.h"
 #include "model/spatial_forces.h"
 #include "model/track_follower.h"
@@ -28,14 +29,13 @@ constexpr double kFlangeAngle_rad = 30.0 * 3.14159265358979323846 / 180.0;
 struct SpatialChannels {
   int chainage, curvature, cant;
   int lateral, height, roll, pitch, yaw, speed, lateral_velocity, lateral_acceleration;
-  int element_force, element_extension, element_rate;
+  std::unique_ptr<ElementChannels> suspension;
   int lateral_force, y_over_q, creepage_lateral, spin, contact_angle, rolling_radius, wheel_position, rail_position,
       wear, flange_force, flange;
   int axle_lateral, axle_yaw, axle_roll;
 
   SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements) {
-    Coordinate body{"body", "rigid body (URDF link): carbody, bogies, wheelsets of axles 1…6", {}, {}};
-    for (const RigidBodyData& b : d.bodies()) body.labels.push_back(b.link);
+    const Coordinate body = bodyCoordinate(d);
     const int nb = body.size();
     l.addCoordinate(body);
     chainage = l.add({"/track/chainage", "body", nb, "m", "chainage of the foot of each body frame origin on the centreline"});
@@ -54,17 +54,14 @@ struct SpatialChannels {
     lateral_acceleration = l.add({"/bodies/lateral_acceleration", "body", nb, "m/s^2",
                                   "acceleration of the body frame origin along the track's lateral axis (centripetal included)"});
 
-    Coordinate element{"element", "force element (spring and damper in parallel, bump stop, damper), named by the model file", {}, {}};
-    for (const NamedSpringDamper& e : elements) element.labels.push_back(e.name);
-    const int ne = element.size();
-    l.addCoordinate(element);
-    element_force = l.add({"/suspension/force", "element", ne, "N",
-                           "element force, static preload included: vertical elements tension positive; longitudinal and "
-                           "lateral elements positive when the lower body pushes the upper one along +x / +y of the upper body"});
-    element_extension = l.add({"/suspension/extension", "element", ne, "m",
-                               "deflection from the static equilibrium geometry along the upper body's axis: vertical "
-                               "lengthening positive; longitudinal/lateral the lower body forward/left of the upper one positive"});
-    element_rate = l.add({"/suspension/extension_rate", "element", ne, "m/s", "time derivative of /suspension/extension"});
+    std::vector<std::string> names;
+    for (const NamedSpringDamper& e : elements) names.push_back(e.name);
+    suspension = std::make_unique<ElementChannels>(
+        l, "force element (spring and damper in parallel, bump stop, damper), named by the model file", std::move(names),
+        "element force, static preload included: vertical elements tension positive; longitudinal and "
+        "lateral elements positive when the lower body pushes the upper one along +x / +y of the upper body",
+        "deflection from the static equilibrium geometry along the upper body's axis: vertical "
+        "lengthening positive; longitudinal/lateral the lower body forward/left of the upper one positive");
 
     lateral_force = l.add({"/wheels/lateral_force", "wheel", kWheels, "N",
                            "Y: lateral force of the wheel on the rail along the track's lateral axis, positive outwards (to "
@@ -258,12 +255,7 @@ class SpatialMechanics : public LocomotiveMechanics {
       row[c.lateral_velocity + b] = vel[1];
       row[c.lateral_acceleration + b] = ~body.getBodyOriginAcceleration(state_) * R.y().asVec3();
     }
-    const std::vector<ElementReading>& elements = force_->elementReadings();
-    for (std::size_t e = 0; e < elements.size(); ++e) {
-      row[c.element_force + e] = elements[e].force_N;
-      row[c.element_extension + e] = elements[e].extension_m;
-      row[c.element_rate + e] = elements[e].extension_rate_m_s;
-    }
+    c.suspension->write(row, force_->elementReadings());
     for (int a = 0; a < kAxles; ++a) {
       const WheelsetContactResult& ws = force_->wheelsetContacts()[a];
       row[c.axle_lateral + a] = ws.lateral_displacement_m;
