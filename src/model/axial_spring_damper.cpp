@@ -52,4 +52,22 @@ ElementWrenches axialSpringDamperWrenches(const AxialSpringDamperElement& s, con
   return out;
 }
 
+BodyKinematics::BodyKinematics(const std::vector<SimTK::MobilizedBody>& bodies, const SimTK::State& state) {
+  for (std::size_t i = 0; i < bodies.size() && i < X.size(); ++i) {
+    X[i] = bodies[i].getBodyTransform(state);
+    w[i] = bodies[i].getBodyAngularVelocity(state);
+    v[i] = bodies[i].getBodyOriginVelocity(state);
+  }
+}
+
+ElementReading applyAxialSpringDamper(const AxialSpringDamperElement& s, const BodyKinematics& k,
+                                      const std::vector<SimTK::MobilizedBody>& bodies,
+                                      SimTK::Vector_<SimTK::SpatialVec>& forces) {
+  const ElementWrenches e = axialSpringDamperWrenches(s, {k.X[s.body_a], k.w[s.body_a], k.v[s.body_a]},
+                                                      {k.X[s.body_b], k.w[s.body_b], k.v[s.body_b]});
+  forces[bodies[s.body_a].getMobilizedBodyIndex()] += e.on_a;
+  forces[bodies[s.body_b].getMobilizedBodyIndex()] += e.on_b;
+  return elementReading(s, e);
+}
+
 }  // namespace locosim

@@ -15,6 +15,7 @@
 
 #include <Simbody.h>
 
+#include <array>
 #include <vector>
 
 #include "model/locomotive_description.h"
@@ -79,5 +80,18 @@ std::vector<AxialSpringDamperElement> axialSpringDamperElements(const Locomotive
 
 ElementWrenches axialSpringDamperWrenches(const AxialSpringDamperElement& element, const BodyMotion& a,
                                           const BodyMotion& b);
+
+/// The poses and velocities of `bodies` in `state`, once per realisation: X (transform),
+/// w (angular velocity), v (origin velocity), all in the ground frame.
+struct BodyKinematics {
+  std::array<SimTK::Transform, 9> X;
+  std::array<SimTK::Vec3, 9> w, v;
+  BodyKinematics(const std::vector<SimTK::MobilizedBody>& bodies, const SimTK::State& state);
+};
+
+/// Adds the element's wrenches to its two bodies' entries of `forces` and returns its reading.
+ElementReading applyAxialSpringDamper(const AxialSpringDamperElement& element, const BodyKinematics& k,
+                                      const std::vector<SimTK::MobilizedBody>& bodies,
+                                      SimTK::Vector_<SimTK::SpatialVec>& forces);
 
 }  // namespace locosim

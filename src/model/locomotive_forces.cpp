@@ -50,24 +50,12 @@ void LocomotiveForces::storeDriveState(SimTK::State& state, const std::array<dou
 
 void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& forces,
                                  SimTK::Vector_<Vec3>&, SimTK::Vector&) const {
-  const int n = static_cast<int>(bodies_.size());
-  // Body poses and velocities, once.
-  std::array<SimTK::Transform, 9> X;
-  std::array<Vec3, 9> w, v;
-  for (int i = 0; i < n; ++i) {
-    X[i] = bodies_[i].getBodyTransform(state);
-    w[i] = bodies_[i].getBodyAngularVelocity(state);
-    v[i] = bodies_[i].getBodyOriginVelocity(state);
-  }
-  // Suspension and traction-rod elements, each in equilibrium by itself (axial_spring_damper.h).
-  for (std::size_t i = 0; i < springs_.size(); ++i) {
-    const AxialSpringDamperElement& s = springs_[i];
-    const ElementWrenches e = axialSpringDamperWrenches(s, {X[s.body_a], w[s.body_a], v[s.body_a]},
-                                                        {X[s.body_b], w[s.body_b], v[s.body_b]});
-    forces[bodies_[s.body_a].getMobilizedBodyIndex()] += e.on_a;
-    forces[bodies_[s.body_b].getMobilizedBodyIndex()] += e.on_b;
-    readings_[i] = elementReading(s, e);
-  }
+  const BodyKinematics kinematics(bodies_, state);
+  const auto& X = kinematics.X;
+  const auto& w = kinematics.w;
+  const auto& v = kinematics.v;
+  // The suspension's elements, each in equilibrium by itself (axial_spring_damper.h).
+  for (std::size_t i = 0; i < springs_.size(); ++i) readings_[i] = applyAxialSpringDamper(springs_[i], kinematics, bodies_, forces);
   // Wheel–rail contact and creep forces, motors.
   const double t = state.getTime();
   const SimTK::Vector& torque =

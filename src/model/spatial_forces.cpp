@@ -62,23 +62,12 @@ void SpatialForces::storeDriveState(SimTK::State& state, const LocomotiveMechani
 
 void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialVec>& forces, SimTK::Vector_<Vec3>&,
                               SimTK::Vector&) const {
-  const int n = static_cast<int>(bodies_.size());
-  std::array<SimTK::Transform, 9> X;
-  std::array<Vec3, 9> w, v;
-  for (int i = 0; i < n; ++i) {
-    X[i] = bodies_[i].getBodyTransform(state);
-    w[i] = bodies_[i].getBodyAngularVelocity(state);
-    v[i] = bodies_[i].getBodyOriginVelocity(state);
-  }
-  // Suspension, traction rods, bump stops, dampers: each in equilibrium by itself.
-  for (std::size_t i = 0; i < elements_.size(); ++i) {
-    const AxialSpringDamperElement& s = elements_[i].element;
-    const ElementWrenches e = axialSpringDamperWrenches(s, {X[s.body_a], w[s.body_a], v[s.body_a]},
-                                                        {X[s.body_b], w[s.body_b], v[s.body_b]});
-    forces[bodies_[s.body_a].getMobilizedBodyIndex()] += e.on_a;
-    forces[bodies_[s.body_b].getMobilizedBodyIndex()] += e.on_b;
-    readings_[i] = elementReading(s, e);
-  }
+  const BodyKinematics kinematics(bodies_, state);
+  const auto& X = kinematics.X;
+  const auto& w = kinematics.w;
+  const auto& v = kinematics.v;
+  // The suspension's elements, each in equilibrium by itself (axial_spring_damper.h).
+  for (std::size_t i = 0; i < elements_.size(); ++i) readings_[i] = applyAxialSpringDamper(elements_[i].element, kinematics, bodies_, forces);
   // Wheel–rail contact of each wheelset at its own place on the track; motors.
   const double t = state.getTime();
   const SimTK::Vector& torque =

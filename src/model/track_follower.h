@@ -8,6 +8,8 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
+
 #include "track/track_design.h"
 
 namespace locosim {
@@ -15,7 +17,8 @@ namespace locosim {
 class TrackFollower {
  public:
   TrackFollower() = default;
-  TrackFollower(const TrackDesign& track, double start_chainage_m) : track_(&track), s_(start_chainage_m) {}
+  TrackFollower(const TrackDesign& track, double start_chainage_m)
+      : track_(&track), s_(start_chainage_m), frame_(track.frame(std::clamp(start_chainage_m, 0.0, track.length()))) {}
 
   /// The track frame at the foot of `point`; throws SimulationError when the point has left
   /// the track's ends.
@@ -27,7 +30,7 @@ class TrackFollower {
  private:
   const TrackDesign* track_ = nullptr;
   double s_ = 0.0;
-  TrackFrame frame_;
+  TrackFrame frame_{};
 };
 
 /// Conversions between Simbody and Eigen vectors and rotations.

@@ -14,8 +14,8 @@ namespace locosim {
 
 struct TrackFrame {
   double s_m = 0.0;                     ///< plan chainage of the query [m]
-  Eigen::Vector3d position;             ///< centreline point in the ground frame [m]
-  Eigen::Matrix3d rotation;             ///< columns t, l, n in ground coordinates
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centreline point in the ground frame [m]
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< columns t, l, n in ground coordinates
   double curvature_per_m = 0.0;         ///< plan curvature κ = dψ/ds [1/m], > 0 to the left
   double heading_rad = 0.0;             ///< ψ [rad], 0 along ground x at s = 0
   double gradient = 0.0;                ///< dz/ds [1]
@@ -23,9 +23,9 @@ struct TrackFrame {
   double cant_angle_rad = 0.0;          ///< φ = asin(h / contact spacing) [rad]
   /// Angular velocity of the frame per metre of chainage, in ground coordinates [rad/m]:
   /// κ·e_z − β'·l0 − φ'·t (l0 the horizontal left unit vector); multiply by ds/dt for ω.
-  Eigen::Vector3d angular_rate_per_m;
+  Eigen::Vector3d angular_rate_per_m = Eigen::Vector3d::Zero();
   /// dr/ds, the centreline's rate per metre of chainage (= t·sqrt(1 + gradient²)) [1].
-  Eigen::Vector3d position_rate;
+  Eigen::Vector3d position_rate = Eigen::Vector3d::UnitX();
 
   Eigen::Vector3d tangent() const { return rotation.col(0); }
   Eigen::Vector3d lateral() const { return rotation.col(1); }
