@@ -10,14 +10,8 @@ namespace locosim {
 
 namespace {
 
-TrackFrame straightTrackAtOrigin() {
-  TrackFrame f;
-  f.position.setZero();
-  f.rotation.setIdentity();
-  f.angular_rate_per_m.setZero();
-  f.position_rate = Eigen::Vector3d::UnitX();
-  return f;
-}
+// The default track frame: straight, level track along x from the origin.
+TrackFrame straightTrackAtOrigin() { return TrackFrame{}; }
 
 // The rails' forces on the wheelset body, applied at its centre (force and moment in ground).
 class RailForces : public SimTK::Force::Custom::Implementation {

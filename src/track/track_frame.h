@@ -12,6 +12,7 @@
 
 namespace locosim {
 
+/// Default-constructed: the frame of straight, level track along ground x at the origin.
 struct TrackFrame {
   double s_m = 0.0;                     ///< plan chainage of the query [m]
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centreline point in the ground frame [m]

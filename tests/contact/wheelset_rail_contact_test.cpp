@@ -38,14 +38,8 @@ const WheelsetContactTable& table() {
   return t;
 }
 
-TrackFrame straightTrack() {
-  TrackFrame f;
-  f.position.setZero();
-  f.rotation.setIdentity();
-  f.angular_rate_per_m.setZero();
-  f.position_rate = Eigen::Vector3d::UnitX();
-  return f;
-}
+// The default track frame: straight, level track along x from the origin.
+TrackFrame straightTrack() { return TrackFrame{}; }
 
 // Polach data without falling friction or stiffness reduction: Kalker's linear theory at
 // small creepage, μ·N at saturation.
