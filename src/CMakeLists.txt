@@ -4,6 +4,7 @@ add_library(locosim_lib STATIC
   contact/polach_combined.cpp
   contact/friction_library.cpp
   contact/friction_schedule.cpp
+  contact/rail_cleaning.cpp
   contact/adhesion_limit.cpp
   contact/wheel_rail_profile.cpp
   contact/contact_table.cpp

@@ -9,6 +9,7 @@ add_executable(locosim_tests
   contact/polach_test.cpp
   contact/polach_combined_test.cpp
   contact/friction_test.cpp
+  contact/rail_cleaning_test.cpp
   contact/adhesion_limit_test.cpp
   contact/wheel_rail_profile_test.cpp
   contact/contact_table_test.cpp
@@ -31,6 +32,7 @@ add_executable(locosim_tests
   model/single_wheelset_test.cpp
   model/reference_studies_test.cpp
   model/locomotive_model_test.cpp
+  model/wheel_conditions_test.cpp
   model/spatial_model_test.cpp
   model/curve_load_shift_test.cpp
   model/curve_traction_drive_test.cpp

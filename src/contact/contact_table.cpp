@@ -158,7 +158,7 @@ double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, do
 double ContactGeometry::wheelGap(int side, double y, double c, double s, double u,
                                  const WheelRailProfile::Point& w, double* dgap, double* v_offset) const {
   const double ys = side * (geometry_.tapingLineHalfSpacing() + u);
-  const double zs = -geometry_.nominal_rolling_radius_m + w.z_m;
+  const double zs = -geometry_.wheelRadius(side) + w.z_m;
   const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
   double dzr = 0.0;
   const double zr = railHeightAt(side, Y, &dzr, nullptr, v_offset);
@@ -200,7 +200,7 @@ ContactGeometry::Search ContactGeometry::searchSide(int side, double y, double r
   // near it); the gap itself only where the bound does not already put the knot above the
   // least gap known so far by more than the second point's tolerance (such a knot can be
   // neither the minimum nor an accepted second point; the off-rail ones are infinite anyway).
-  const double B = geometry_.tapingLineHalfSpacing(), r0 = geometry_.nominal_rolling_radius_m;
+  const double B = geometry_.tapingLineHalfSpacing(), r0 = geometry_.wheelRadius(side);
   std::vector<double> lower(k.size());
   std::size_t most_promising = 0;
   for (std::size_t i = 0; i < k.size(); ++i) {
@@ -257,7 +257,7 @@ ContactGeometry::Search ContactGeometry::searchSide(int side, double y, double r
 ContactPoint ContactGeometry::describe(int side, double y, double roll, double height, double u,
                                        double gap) const {
   const double B = geometry_.tapingLineHalfSpacing();
-  const double r0 = geometry_.nominal_rolling_radius_m;
+  const double r0 = geometry_.wheelRadius(side);
   const WheelRailProfile::Point w = wheel_.at(u);
   const double ys = side * (B + u), zs = -r0 + w.z_m;
   ContactPoint p;

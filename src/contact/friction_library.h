@@ -16,6 +16,11 @@ struct FrictionCondition {
   PolachFriction parameters;
 };
 
+/// The "sanded" condition a scenario gets when it turns sanding on without defining one
+/// (contact/rail_cleaning.h, docs/rail_cleaning.md): assumed values between the reference
+/// wet and dry rail — μ_s = 0.40, A = 0.45, B = 0.3 s/m, k_A = 0.45, k_S = 0.12.
+inline constexpr PolachFriction kSandedRail{0.40, 0.45, 0.3, 0.45, 0.12};
+
 class FrictionLibrary {
  public:
   /// The reference conditions of SPEC Table 6.2: "dry" and "wet".

@@ -13,6 +13,9 @@ namespace locosim {
 /// Where the profiles sit on the wheelset and in the track.
 struct WheelsetTrackGeometry {
   double nominal_rolling_radius_m = 0.5335;   ///< r0: radius at the taping line [m]
+  /// Each wheel's profile offset radially from r0 (a wheel diameter difference) [m]: the left
+  /// (+y) and the right wheel's taping-line radius is r0 plus this.
+  double radius_offset_left_m = 0.0, radius_offset_right_m = 0.0;
   double flange_back_spacing_m = 1.360;       ///< distance between the flange backs [m]
   double taping_line_from_flange_back_m = 0.070;  ///< wheel profile: flange back to y = 0 [m]
   double track_gauge_m = 1.435;               ///< between the gauge faces [m]
@@ -29,6 +32,10 @@ struct WheelsetTrackGeometry {
   /// "Contact forces of a moving wheelset"). The rigid geometry's report keeps 0.1 mm.
   static constexpr double kElasticSecondContactTolerance_m = 1e-3;
 
+  /// Taping-line radius of wheel `side` (+1 left, −1 right) [m].
+  double wheelRadius(int side) const {
+    return nominal_rolling_radius_m + (side > 0 ? radius_offset_left_m : radius_offset_right_m);
+  }
   /// Lateral position of each wheel's taping line from the wheelset centre [m].
   double tapingLineHalfSpacing() const {
     return 0.5 * flange_back_spacing_m + taping_line_from_flange_back_m;

@@ -3,6 +3,7 @@
 // (io/scenario_loader.cpp fills it from a YAML file and rejects bad input). No YAML here.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@
 #include "contact/friction_library.h"
 #include "contact/friction_schedule.h"
 #include "contact/polach.h"
+#include "contact/rail_cleaning.h"
 #include "contact/wheelset_track_geometry.h"
 #include "control/creep_target.h"
 #include "control/pi_slip_controller.h"
@@ -110,6 +112,11 @@ struct Scenario {
   ContactPatch contact;
   FrictionLibrary friction = FrictionLibrary::withReferenceConditions();
   FrictionSchedule friction_schedule;
+  /// friction.cleaning and friction.sanding (contact/rail_cleaning.h); off by default.
+  RailCleaningSettings rail_cleaning;
+  /// The `wheels:` section (model: locomotive): each wheel's true rolling radius minus the
+  /// nominal wheels.radius_m, wheel order 1L, 1R, 2L, … [m]. The controllers keep the nominal.
+  std::array<double, 2 * LocomotiveDescription::kAxles> wheel_radius_error_m{};
 
   PowerPlantParameters power_plant;
   /// The drive (powertrain/drive_table.h): its name and the parameters of each technology.

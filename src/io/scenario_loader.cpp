@@ -204,6 +204,67 @@ PolachFriction readFrictionCondition(const ConfigNode& node) {
   return f;
 }
 
+/// friction.cleaning and friction.sanding (contact/rail_cleaning.h); both optional, off by default.
+/// Sanding without a `sanded` condition of the config's own defines the built-in one.
+void readRailCleaning(const ConfigNode& node, Scenario& sc) {
+  RailCleaningSettings& rc = sc.rail_cleaning;
+  auto conditionIndex = [&](const ConfigNode& section, const std::string& key, const std::string& fallback) {
+    const std::string name = section.text(key, fallback);
+    const int index = sc.friction.find(name);
+    if (index < 0) section.fail(key, "is not a defined friction condition; defined are: " + sc.friction.namesList());
+    return index;
+  };
+  if (node.has("cleaning")) {
+    const ConfigNode c = node.child("cleaning");
+    rc.enabled = c.boolean("enabled", true);
+    rc.efficiency = c.number("efficiency", 0.3, NumberRule::between(0.0, 1.0, "1"));
+    rc.recovery_length_m = c.number("recovery_length_m", 20.0, NumberRule::above(0.0, 1e5, "m"));
+    rc.limit_condition = conditionIndex(c, "limit_condition", "dry");
+  }
+  if (node.has("sanding")) {
+    const ConfigNode c = node.child("sanding");
+    SandingSettings& s = rc.sanding;
+    s.enabled = c.boolean("enabled", true);
+    if (sc.friction.find("sanded") < 0) sc.friction.define("sanded", kSandedRail);
+    s.condition = conditionIndex(c, "condition", "sanded");
+    s.level_at_leading_axle = c.number("level_at_leading_axle", 1.0, NumberRule::between(0.0, 1.0, "1"));
+    s.recovery_length_m = c.number("recovery_length_m", 20.0, NumberRule::above(0.0, 1e5, "m"));
+    s.from_s = c.number("from_s", 0.0, NumberRule::nonNegative("s"));
+    if (c.has("until_s")) {
+      s.until_s = c.number("until_s", NumberRule::nonNegative("s"));
+      if (!(s.until_s > s.from_s)) c.fail("until_s", "must be greater than from_s = " + ConfigNode::numberText(s.from_s));
+    }
+  }
+  if (rc.active() && !sc.locomotive)
+    node.fail(rc.enabled ? "cleaning" : "sanding", "needs model: locomotive (the single wheelset has no wheels behind it)");
+}
+
+/// The `wheels:` section (model: locomotive): radius_error_mm: {axle<N>: e, axle<N>_left: e,
+/// axle<N>_right: e}, each wheel's true rolling radius minus the nominal [mm]; axle<N> sets both.
+void readWheels(const ConfigNode& root, Scenario& sc) {
+  if (!root.has("wheels")) return;
+  const ConfigNode node = root.child("wheels");
+  if (!sc.locomotive) root.fail("wheels", "needs model: locomotive (the single wheelset has one nominal radius)");
+  const ConfigNode errors = node.child("radius_error_mm");
+  const int axles = LocomotiveDescription::kAxles;
+  for (const std::string& key : errors.names()) {
+    int axle = 0, first = 0, last = 1;
+    std::size_t used = 0;
+    bool valid = key.rfind("axle", 0) == 0 && key.size() > 4 && std::isdigit(static_cast<unsigned char>(key[4]));
+    if (valid) {
+      axle = std::stoi(key.substr(4), &used);
+      const std::string side = key.substr(4 + used);
+      if (side == "_left") last = 0;
+      else if (side == "_right") first = 1;
+      else valid = side.empty();
+    }
+    if (!valid || axle < 1 || axle > axles)
+      errors.fail(key, "is not a wheel; expected axle1 … axle" + std::to_string(axles) + ", optionally with _left or _right");
+    const double error_m = errors.number(key, NumberRule::between(-50.0, 50.0, "mm")) * 1e-3;
+    for (int side = first; side <= last; ++side) sc.wheel_radius_error_m[2 * (axle - 1) + side] = error_m;
+  }
+}
+
 void readFriction(const ConfigNode& node, Scenario& sc) {
   if (node.has("conditions")) {
     const ConfigNode conditions = node.child("conditions");
@@ -215,6 +276,7 @@ void readFriction(const ConfigNode& node, Scenario& sc) {
       sc.friction.define(name, readFrictionCondition(conditions.child(name)));
     }
   }
+  readRailCleaning(node, sc);
   // The resolved config lists every condition, built-in ones included, so a result
   // file carries all the parameters it was computed with.
   YAML::Node all(YAML::NodeType::Map);
@@ -335,6 +397,7 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   readPowerPlant(root.child("power_plant"), sc);
   if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);
+  readWheels(root, sc);
   readControl(root.child("control"), sc);
   if (sc.locomotive) {  // the drive's inverters or generator follow the control configuration's groups
     const std::string refusal = tractionDriveRefusal(sc.drive.name, tractionControlGroups(sc.control.configuration),

@@ -32,7 +32,11 @@ LocomotiveForces::LocomotiveForces(const LocomotiveDescription& description, con
     for (const AxialSpringDamper& s : description.springs())
       if (s.body_b == LocomotiveDescription::wheelsetBody(i) && s.axis == AxialSpringDamper::Axis::Z) axle -= s.preload_N;
     static_load_[2 * i] = static_load_[2 * i + 1] = axle / 2.0;
+    for (int side = 0; side < 2; ++side) wheel_radius_[2 * i + side] = radius_ + settings.wheel_radius_error_m[2 * i + side];
+    axle_radius_[i] = 0.5 * (wheel_radius_[2 * i] + wheel_radius_[2 * i + 1]);
   }
+  surface_ = RailSurfaceConditions(settings.rail_cleaning, settings.friction, LocomotiveDescription::kAxles);
+  axle_position_.assign(LocomotiveDescription::kAxles, 0.0);
 }
 
 void LocomotiveForces::realizeTopology(SimTK::State& state) const {
@@ -61,6 +65,11 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
   const SimTK::Vector& torque =
       SimTK::Value<SimTK::Vector>::downcast(subsystem_.getDiscreteVariable(state, drive_state_)).get();
   const WheelRailContactData& contact = description_.contact();
+  if (surface_.active()) {  // cleaning and sand levels from the wheelsets' places and the direction of travel
+    for (int axle = 0; axle < LocomotiveDescription::kAxles; ++axle)
+      axle_position_[axle] = X[LocomotiveDescription::wheelsetBody(axle)].p()[0];
+    surface_.update(t, axle_position_, v[LocomotiveDescription::kCarbody][0]);
+  }
   for (int axle = 0; axle < LocomotiveDescription::kAxles; ++axle) {
     const int body = LocomotiveDescription::wheelsetBody(axle);
     const SimTK::MobilizedBodyIndex index = bodies_[body].getMobilizedBodyIndex();
@@ -71,26 +80,29 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
       const Vec3 centre = X[body].p() + r;
       const Vec3 velocity = v[body] + w[body] % r;
       // Compliant vertical contact: the equilibrium geometry carries the static load.
-      const double compression = static_load_[wheel] / contact.stiffness_N_per_m + (radius_ - centre[2]);
+      const double compression = static_load_[wheel] / contact.stiffness_N_per_m + (axle_radius_[axle] - centre[2]);
       const double Q = compression > 0.0
                            ? std::max(0.0, contact.stiffness_N_per_m * compression - contact.damping_Ns_per_m * velocity[2])
                            : 0.0;
       const double ground_speed = velocity[0];
-      const double wheel_speed = spin * radius_;
+      const double radius = wheel_radius_[wheel];
+      const double wheel_speed = spin * radius;
       const double slip_velocity = wheel_speed - ground_speed;
       const double creep = estimateCreep(wheel_speed, ground_speed, settings_.creep_speed_floor_m_s);
       const int condition = settings_.friction_schedule.conditionAt(t, centre[0]);
-      const PolachFriction& friction = settings_.friction[condition];
+      const PolachFriction friction = surface_.active() ? surface_.friction(axle, condition) : settings_.friction[condition];
       const double F = polachCreepForce(Q, creep, slip_velocity, settings_.patch, friction);
       // Local creep slope for the step-size guard (one extra evaluation per wheel).
       const double ds = 1e-4 + 1e-3 * std::fabs(creep);
       const double F2 = polachCreepForce(Q, creep + ds, slip_velocity + ds * std::max(std::fabs(ground_speed),
                                                                                        settings_.creep_speed_floor_m_s),
                                          settings_.patch, friction);
-      wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, std::fabs(F2 - F) / ds, condition};
+      wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, std::fabs(F2 - F) / ds, condition,
+                                    friction.mu_static, surface_.active() ? surface_.cleaningLevel(axle) : 0.0,
+                                    surface_.active() ? surface_.sandLevel(axle) : 0.0};
       // Force at the contact point below the wheel centre = force at the centre + moment.
       addForceAt(forces, index, r, Vec3(F, 0, Q));
-      forces[index][0] += Vec3(0, -radius_ * F, 0);
+      forces[index][0] += Vec3(0, -radius * F, 0);
     }
     // Motor torque on the wheelset; reaction through the nose (or the frame) on the bogie.
     const double T = torque[axle];

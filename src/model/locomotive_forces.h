@@ -16,6 +16,7 @@
 
 #include "contact/friction_schedule.h"
 #include "contact/polach.h"
+#include "contact/rail_cleaning.h"
 #include "model/axial_spring_damper.h"
 #include "model/locomotive_description.h"
 #include "model/wheel_contact.h"
@@ -27,6 +28,10 @@ struct LocomotiveForceSettings {
   ContactPatch patch;
   std::vector<PolachFriction> friction;   ///< by condition index
   FrictionSchedule friction_schedule;
+  RailCleaningSettings rail_cleaning;     ///< off by default
+  /// Each wheel's true rolling radius minus the nominal [m] (1L, 1R, 2L, …): the creep uses the
+  /// wheel's own radius, the wheelset's height the mean of its two (no roll in the plane).
+  std::array<double, 2 * LocomotiveDescription::kAxles> wheel_radius_error_m{};
   double creep_speed_floor_m_s = 0.5;
   TrainResistance locomotive_resistance;  ///< on the carbody, at rail level
   TrainResistance train_resistance;       ///< on the trailing-train body
@@ -80,6 +85,10 @@ class LocomotiveForces : public SimTK::Force::Custom::Implementation {
   mutable SimTK::DiscreteVariableIndex drive_state_;
   std::array<double, kWheels> static_load_{};
   double radius_, contact_y_;
+  std::array<double, kWheels> wheel_radius_{};                       // true rolling radius of each wheel [m]
+  std::array<double, LocomotiveDescription::kAxles> axle_radius_{};  // mean of its two wheels' [m]
+  mutable RailSurfaceConditions surface_;
+  mutable std::vector<double> axle_position_;
   mutable std::array<WheelContact, kWheels> wheels_{};
   mutable double coupler_force_ = 0.0, locomotive_resistance_ = 0.0, train_resistance_ = 0.0;
 };

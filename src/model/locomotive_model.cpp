@@ -45,6 +45,30 @@ struct LocomotiveChannels {
   }
 };
 
+/// The rail-cleaning and sanding channels (contact/rail_cleaning.h), there only when either is on.
+struct RailSurfaceChannels {
+  int cleaning = -1, sand = -1, mu_static = -1;
+
+  RailSurfaceChannels(ChannelLayout& l, bool active) {
+    if (!active) return;
+    cleaning = l.add({"/wheels/cleaning_level", "wheel", kWheels, "1",
+                      "rail cleaning level c the wheel sees from the wheels ahead of it: 0 the scheduled condition, "
+                      "1 the cleaning limit condition"});
+    sand = l.add({"/wheels/sand_level", "wheel", kWheels, "1",
+                  "sand level sigma the wheel sees: 0 none, 1 the sanded condition"});
+    mu_static = l.add({"/wheels/friction_coefficient_static", "wheel", kWheels, "1",
+                       "Polach mu_s the wheel sees after rail cleaning and sanding"});
+  }
+  void write(double* row, const std::array<WheelContact, kWheels>& wheels) const {
+    if (cleaning < 0) return;
+    for (int w = 0; w < kWheels; ++w) {
+      row[cleaning + w] = wheels[w].cleaning_level;
+      row[sand + w] = wheels[w].sand_level;
+      row[mu_static + w] = wheels[w].mu_static;
+    }
+  }
+};
+
 }  // namespace
 
 RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) {
@@ -74,6 +98,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   ChannelLayout layout;
   const TractionChannels ch(layout, kAxles, sc.friction.names());
   const LocomotiveChannels lc(layout, control->groups());
+  const RailSurfaceChannels surface_channels(layout, sc.rail_cleaning.active());
   mechanics->declareChannels(layout);
   // ---- the drive: its inverters or generator follow the controller's groups ------------------
   const std::unique_ptr<TractionDrive> drive = makeTractionDrive(sc.drive, control->groups(), kAxles);
@@ -199,6 +224,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       row[ch.wheel_slip_velocity + w] = wheels[w].slip_velocity_m_s;
       rail_power += wheels[w].creep_force_N * wheels[w].ground_speed_m_s;
     }
+    surface_channels.write(row.data(), wheels);
     rail_energy.add(t, rail_power);
     row[ch.rail_power] = rail_power;
     row[ch.rail_energy] = rail_energy.value();

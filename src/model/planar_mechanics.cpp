@@ -65,9 +65,15 @@ class PlanarMechanics : public LocomotiveMechanics {
     // Planar mobilizer in the x–z plane: F and M frames turned +90° about x, so the mobilizer's
     // (x, y, θz) become ground (x, z, −θy).
     const SimTK::Transform plane(SimTK::Rotation(SimTK::Pi / 2, SimTK::XAxis));
+    // A wheelset whose wheels' true radii differ from the nominal starts raised by their mean error.
+    auto radiusError = [&](int b) {
+      if (b < LocomotiveDescription::wheelsetBody(0)) return 0.0;
+      const int axle = b - LocomotiveDescription::wheelsetBody(0);
+      return 0.5 * (sc.wheel_radius_error_m[2 * axle] + sc.wheel_radius_error_m[2 * axle + 1]);
+    };
     for (const RigidBodyData& body : d.bodies()) {
       SimTK::MobilizedBody::Planar mobod(matter_.Ground(), plane, SimTK::Body::Rigid(rigidBodyMass(body)), plane);
-      mobod.setDefaultTranslation(SimTK::Vec2(body.origin.x, body.origin.z));
+      mobod.setDefaultTranslation(SimTK::Vec2(body.origin.x, body.origin.z + radiusError(static_cast<int>(bodies_.size()))));
       bodies_.push_back(mobod);
     }
     wagons_mass_ = sc.train.wagons * sc.train.wagon_mass_kg;
@@ -81,6 +87,8 @@ class PlanarMechanics : public LocomotiveMechanics {
     settings.patch = sc.contact;
     for (int i = 0; i < sc.friction.size(); ++i) settings.friction.push_back(sc.friction.get(i).parameters);
     settings.friction_schedule = sc.friction_schedule;
+    settings.rail_cleaning = sc.rail_cleaning;
+    settings.wheel_radius_error_m = sc.wheel_radius_error_m;
     settings.creep_speed_floor_m_s = sc.simulation.creep_speed_floor_m_s;
     settings.locomotive_resistance = TrainResistance::locomotiveShare(sc.train, sc.locomotive_resistance);
     settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
@@ -92,7 +100,7 @@ class PlanarMechanics : public LocomotiveMechanics {
     const double V0 = sc.initial_speed_m_s, r = d.wheelRadius_m();
     for (int i = 0; i < static_cast<int>(bodies_.size()); ++i) {
       bodies_[i].setOneU(state_, 1, V0);
-      if (i >= LocomotiveDescription::wheelsetBody(0)) bodies_[i].setOneU(state_, 0, -V0 / r);  // rolling: ω_y = V/r
+      if (i >= LocomotiveDescription::wheelsetBody(0)) bodies_[i].setOneU(state_, 0, -V0 / (r + radiusError(i)));  // rolling: ω_y = V/r
     }
     train_.setOneU(state_, 0, V0);
     for (int b = 0; b < kBodies; ++b) body_u_[b] = static_cast<int>(bodies_[b].getFirstUIndex(state_));

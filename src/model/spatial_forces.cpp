@@ -30,7 +30,8 @@ SpatialForces::SpatialForces(const LocomotiveDescription& description, SpatialFo
   const Point3& coupler = description.coupler().point, &carbody = data[LocomotiveDescription::kCarbody].origin;
   coupler_station_ = Vec3(coupler.x - carbody.x, coupler.y - carbody.y, coupler.z - carbody.z);
   // Static wheel loads: the primary preloads plus the wheelset's own weight, split per wheel;
-  // each wheel's vertical offset makes its contact carry that load at the rest geometry.
+  // each wheel's vertical offset makes its contact carry that load at the rest geometry of
+  // nominal wheels (a larger wheel lifts its wheelset: the mechanics start it raised).
   for (int i = 0; i < kAxles; ++i) {
     const int body = LocomotiveDescription::wheelsetBody(i);
     double axle = data[body].mass_kg * kGravity;
@@ -43,6 +44,8 @@ SpatialForces::SpatialForces(const LocomotiveDescription& description, SpatialFo
   }
   for (int i = 0; i < kAxles; ++i)
     followers_[i] = TrackFollower(*track_, settings_.start_chainage_m + data[LocomotiveDescription::wheelsetBody(i)].origin.x);
+  surface_ = RailSurfaceConditions(settings_.rail_cleaning, settings_.friction, kAxles);
+  axle_position_.assign(kAxles, 0.0);
   followers_[kAxles] = TrackFollower(*track_, settings_.start_chainage_m + coupler.x);
   followers_[kAxles + 1] = TrackFollower(*track_, settings_.start_chainage_m + carbody.x);
 }
@@ -73,17 +76,27 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
   const SimTK::Vector& torque =
       SimTK::Value<SimTK::Vector>::downcast(subsystem_.getDiscreteVariable(state, drive_state_)).get();
   const double floor = settings_.contact.creep_speed_floor_m_s;
+  if (surface_.active()) {  // cleaning and sand levels from the wheelsets' chainages and the direction of travel
+    for (int axle = 0; axle < kAxles; ++axle) {
+      const int body = LocomotiveDescription::wheelsetBody(axle);
+      followers_[axle].follow(X[body].p());
+      axle_position_[axle] = followers_[axle].chainage_m();
+    }
+    const int lead = LocomotiveDescription::wheelsetBody(0);
+    surface_.update(t, axle_position_, ~v[lead] * toSimTK(followers_[0].follow(X[lead].p()).tangent()));
+  }
   for (int axle = 0; axle < kAxles; ++axle) {
     const int body = LocomotiveDescription::wheelsetBody(axle);
     const SimTK::MobilizedBodyIndex index = bodies_[body].getMobilizedBodyIndex();
     const TrackFrame& frame = followers_[axle].follow(X[body].p());
     const double position = followers_[axle].chainage_m() - settings_.friction_position_offset_m;
     const int condition = settings_.friction_schedule.conditionAt(t, position);
-    const PolachFriction& friction = settings_.friction[condition];
+    const PolachFriction friction = surface_.active() ? surface_.friction(axle, condition) : settings_.friction[condition];
     const WheelsetMotion motion{X[body].p(), X[body].R(), v[body], w[body]};
     WheelsetContactResult& c = contacts_[axle];
     try {
-      c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction});
+      const WheelsetContactTable& table = settings_.axle_tables[axle] ? *settings_.axle_tables[axle] : *table_;
+      c = wheelsetRailContact(motion, frame, table, contact_settings_[axle], {friction, friction});
     } catch (const SimulationError& e) {
       throw SimulationError("at t = " + messageNumber(t) + " s, axle " + std::to_string(axle + 1) + " (chainage " +
                             messageNumber(followers_[axle].chainage_m()) + " m): " + e.what());
@@ -103,7 +116,9 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
       const double F1 = polachCreepForce(wheel.Q_N, creep, creep * V, patch, friction);
       const double F2 = polachCreepForce(wheel.Q_N, creep + ds, (creep + ds) * V, patch, friction);
       wheels_[2 * axle + side] =
-          WheelContact{wheel.Q_N, creep, creep * V, wheel.longitudinal_N, ground_speed, std::fabs(F2 - F1) / ds, condition};
+          WheelContact{wheel.Q_N, creep, creep * V, wheel.longitudinal_N, ground_speed, std::fabs(F2 - F1) / ds, condition,
+                       friction.mu_static, surface_.active() ? surface_.cleaningLevel(axle) : 0.0,
+                       surface_.active() ? surface_.sandLevel(axle) : 0.0};
     }
     // Motor torque about the axle; reaction through the nose (or the frame) on the bogie.
     const double T = torque[axle];

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "contact/friction_schedule.h"
+#include "contact/rail_cleaning.h"
 #include "contact/wheelset_contact_table.h"
 #include "contact/wheelset_rail_contact.h"
 #include "model/locomotive_mechanics.h"
@@ -32,6 +33,7 @@ namespace locosim {
 struct SpatialForceSettings {
   std::vector<PolachFriction> friction;   ///< by condition index
   FrictionSchedule friction_schedule;
+  RailCleaningSettings rail_cleaning;     ///< off by default
   /// Friction zones are by position = chainage − this (the locomotive frame's start chainage),
   /// so on a straight track a position is the planar model's x [m].
   double friction_position_offset_m = 0.0;
@@ -40,6 +42,9 @@ struct SpatialForceSettings {
   TrainResistance locomotive_resistance;  ///< on the carbody, at rail level
   TrainResistance train_resistance;       ///< on the trailing-train body
   double train_mass_kg = 0.0;             ///< the trailing train's mass, for its weight on the gradient
+  /// A wheelset whose wheels' radii differ from the nominal has its own contact table (its
+  /// profiles offset radially); null: the common table.
+  std::array<std::shared_ptr<const WheelsetContactTable>, LocomotiveDescription::kAxles> axle_tables{};
 };
 
 class SpatialForces : public SimTK::Force::Custom::Implementation {
@@ -90,6 +95,8 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   mutable std::array<TrackFollower, kAxles + 2> followers_;  // the wheelsets, the coupler point, the carbody origin
   mutable std::vector<ElementReading> readings_;
   mutable std::array<WheelContact, kWheels> wheels_{};
+  mutable RailSurfaceConditions surface_;
+  mutable std::vector<double> axle_position_;
   mutable std::array<WheelsetContactResult, kAxles> contacts_{};
   mutable double coupler_force_ = 0.0, locomotive_resistance_ = 0.0, train_resistance_ = 0.0, train_weight_ = 0.0;
 };

@@ -2,6 +2,7 @@
 #include "model/spatial_mechanics.h"
 
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -145,6 +146,7 @@ class SpatialMechanics : public LocomotiveMechanics {
     SpatialForceSettings settings;
     for (int i = 0; i < sc.friction.size(); ++i) settings.friction.push_back(sc.friction.get(i).parameters);
     settings.friction_schedule = sc.friction_schedule;
+    settings.rail_cleaning = sc.rail_cleaning;
     settings.friction_position_offset_m = start_;
     settings.start_chainage_m = start_;
     settings.contact.creep_speed_floor_m_s = sc.simulation.creep_speed_floor_m_s;
@@ -153,6 +155,23 @@ class SpatialMechanics : public LocomotiveMechanics {
     settings.locomotive_resistance = TrainResistance::locomotiveShare(sc.train, sc.locomotive_resistance);
     settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
     settings.train_mass_kg = wagons_mass_;
+    // A contact table per distinct pair of wheel radius errors (left, right), the profiles offset radially.
+    std::map<std::pair<double, double>, std::shared_ptr<const WheelsetContactTable>> tables;
+    for (int a = 0; a < kAxles; ++a) {
+      const std::pair<double, double> error{sc.wheel_radius_error_m[2 * a], sc.wheel_radius_error_m[2 * a + 1]};
+      if (error.first == 0.0 && error.second == 0.0) continue;
+      std::shared_ptr<const WheelsetContactTable>& table = tables[error];
+      if (!table) {
+        WheelsetTrackGeometry offset = geometry;
+        offset.radius_offset_left_m = error.first;
+        offset.radius_offset_right_m = error.second;
+        const ContactGeometry offset_contact(WheelRailProfile::fromCsv(wr.wheel_profile_file),
+                                             WheelRailProfile::fromCsv(wr.rail_profile_file), offset);
+        table = std::make_shared<const WheelsetContactTable>(offset_contact, wr.table_half_range_m, wr.table_step_m,
+                                                             std::max(1e4, d.totalMass_kg() * kGravity / kWheels));
+      }
+      settings.axle_tables[a] = table;
+    }
     force_ = new SpatialForces(d, settings, track_, table_, bodies_, train_, forces_);
     SimTK::Force::Custom force_element(forces_, force_);
 
@@ -163,8 +182,18 @@ class SpatialMechanics : public LocomotiveMechanics {
     for (int i = 0; i < kBodies; ++i) {
       const Point3& o = d.bodies()[i].origin;
       const Vec3 p = toSimTK(start.position) + R0 * Vec3(o.x, o.y, o.z);
-      bodies_[i].setQToFitTransform(state_, SimTK::Transform(R0, p));
-      const Vec3 omega = i >= LocomotiveDescription::wheelsetBody(0) ? (V0 / r) * R0.y().asVec3() : Vec3(0);
+      // A wheelset with wheel radius errors starts raised by their mean and rolled by their
+      // difference over the taping lines' spacing (+ roll lifts the left wheel).
+      double lift = 0.0, roll = 0.0;
+      if (i >= LocomotiveDescription::wheelsetBody(0)) {
+        const int a = i - LocomotiveDescription::wheelsetBody(0);
+        const double left = sc.wheel_radius_error_m[2 * a], right = sc.wheel_radius_error_m[2 * a + 1];
+        lift = 0.5 * (left + right);
+        roll = std::asin((left - right) / (2.0 * geometry.tapingLineHalfSpacing()));
+      }
+      const SimTK::Rotation R = roll == 0.0 ? R0 : R0 * SimTK::Rotation(roll, SimTK::XAxis);
+      bodies_[i].setQToFitTransform(state_, SimTK::Transform(R, p + R0 * Vec3(0, 0, lift)));
+      const Vec3 omega = i >= LocomotiveDescription::wheelsetBody(0) ? (V0 / (r + lift)) * R.y().asVec3() : Vec3(0);
       bodies_[i].setUToFitVelocity(state_, SimTK::SpatialVec(omega, V0 * t0));
     }
     train_.setQ(state_, start_ + d.coupler().point.x);

@@ -14,6 +14,9 @@ struct WheelContact {
   double ground_speed_m_s = 0.0;   ///< V of the wheel centre along the track [m/s]
   double creep_slope_N = 0.0;      ///< |dF/ds| at the current creep (for the step-size guard) [N]
   int condition = 0;               ///< friction condition index
+  double mu_static = 0.0;          ///< μ_s the wheel sees, after rail cleaning and sanding [1]
+  double cleaning_level = 0.0;     ///< c of contact/rail_cleaning.h [1]
+  double sand_level = 0.0;         ///< σ of contact/rail_cleaning.h [1]
 };
 
 }  // namespace locosim

@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""locosim — scenario (b): how each axle meets a wet patch, with and without rail cleaning.
+
+Usage: /usr/bin/python3 scripts/wet_patch_report.py CLEANING.h5 [NO_CLEANING.h5] [-o REPORT.csv]
+
+The patch is the first `wet` segment of the run's friction.schedule (by position, from_m) up
+to the next segment. For each axle, in axle order (axle 1 leading): its entry time, first
+from the model's geometry, (x_patch − x_axle)/V with x_axle the axle's position at t = 0
+(/model@axle_x) and V the mean speed, then measured (the first row at which the axle centre
+has passed x_patch); the time of its creep peak (/axles/creep, largest within 1.5 s after
+entry) and that peak; the peak's delay after axle 1's against the axle spacing ÷ speed (the
+offset the geometry predicts) and the difference in control periods; the axle's mean
+adhesion (/axles/mu_est = creep force / normal load) while it is in the patch and its ratio
+to axle 1's. With a second file (the same run without cleaning): each axle's mean adhesion
+in it and the gain, and on the last rows the tractive effort while any axle is in the patch,
+mean and impulse, in both runs and the gain [%].
+Reads through scripts/locosim_results.py; units in the column names.
+"""
+
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import locosim_results as lr  # noqa: E402
+
+
+def patch_of(path):
+    """(start, end) [m] of the first wet segment of the position schedule."""
+    schedule = lr.config(path)["friction"]["schedule"]
+    for i, seg in enumerate(schedule):
+        if "from_m" in seg and seg["condition"] == "wet":
+            end = float(schedule[i + 1]["from_m"]) if i + 1 < len(schedule) else float("inf")
+            return float(seg["from_m"]), end
+    raise lr.ResultError(f"{path}: friction.schedule has no wet segment by position (from_m)")
+
+
+def axle_runs(path):
+    """Per axle: entry/exit times, creep peak, mean adhesion in the patch; and the TE in the patch."""
+    import h5py
+    with h5py.File(path, "r") as h5:
+        axle_x = np.array(h5["model"].attrs["axle_x"], dtype=float)
+    x0, x1 = patch_of(path)
+    vehicle = lr.frame(path, "vehicle")
+    axles = lr.frame(path, "axles")
+    t = vehicle.index.values
+    pos = vehicle["position"].values
+    V = float(vehicle["speed"].mean())
+    period = float(lr.config(path)["simulation"].get("control_period_s", 1e-3))
+    rows = []
+    for k, xa in enumerate(axle_x):
+        x = xa + pos
+        inside = (x >= x0) & (x < x1)
+        entry = t[np.argmax(x >= x0)] if (x >= x0).any() else float("nan")
+        exit_ = t[np.argmax(x >= x1)] if (x >= x1).any() else t[-1]
+        creep = axles[f"creep[axle={k + 1}]"].values
+        window = (t >= entry) & (t <= entry + 1.5)
+        i_peak = np.flatnonzero(window)[np.argmax(creep[window])] if window.any() else 0
+        mu = axles[f"mu_est[axle={k + 1}]"].values
+        rows.append({"axle": k + 1, "x_axle_m": xa, "entry_predicted_s": (x0 - xa) / V, "entry_s": entry,
+                     "exit_s": exit_, "creep_peak_s": t[i_peak], "creep_peak": creep[i_peak],
+                     "mu_in_patch": float(mu[inside].mean()) if inside.any() else float("nan")})
+    first_entry = rows[0]["entry_s"]
+    last_exit = rows[-1]["exit_s"]
+    span = (t >= first_entry) & (t < last_exit)
+    te = vehicle["tractive_effort"].values
+    impulse = float(np.trapz(te[span], t[span]))
+    return rows, V, period, float(te[span].mean()), impulse, (first_entry, last_exit)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("cleaning")
+    parser.add_argument("no_cleaning", nargs="?")
+    parser.add_argument("-o", "--output")
+    a = parser.parse_args()
+    rows, V, period, te, impulse, span = axle_runs(a.cleaning)
+    base = axle_runs(a.no_cleaning) if a.no_cleaning else None
+    out = []
+    for k, r in enumerate(rows):
+        delay = r["creep_peak_s"] - rows[0]["creep_peak_s"]
+        predicted = (rows[0]["x_axle_m"] - r["x_axle_m"]) / V
+        row = {"axle": r["axle"], "entry_predicted_s": round(r["entry_predicted_s"], 4), "entry_s": round(r["entry_s"], 4),
+               "creep_peak_s": round(r["creep_peak_s"], 4), "creep_peak": round(r["creep_peak"], 5),
+               "peak_delay_s": round(delay, 4), "spacing_over_speed_s": round(predicted, 4),
+               "delay_error_control_periods": round((delay - predicted) / period, 1),
+               "mu_in_patch": round(r["mu_in_patch"], 5), "mu_vs_axle1": round(r["mu_in_patch"] / rows[0]["mu_in_patch"], 4)}
+        if base:
+            b = base[0][k]
+            row["mu_in_patch_no_cleaning"] = round(b["mu_in_patch"], 5)
+            row["mu_gain_pct"] = round(100.0 * (r["mu_in_patch"] / b["mu_in_patch"] - 1.0), 2)
+            row["creep_peak_no_cleaning_s"] = round(b["creep_peak_s"], 4)
+        out.append(row)
+    lr.write_rows(out, a.output)
+    print(f"# speed {V * 3.6:.2f} km/h; patch from axle 1 entry {span[0]:.3f} s to axle 6 exit {span[1]:.3f} s", file=sys.stderr)
+    print(f"# tractive effort in the patch: mean {te / 1e3:.2f} kN, impulse {impulse / 1e3:.1f} kN*s (cleaning file)",
+          file=sys.stderr)
+    if base:
+        print(f"# without cleaning: mean {base[3] / 1e3:.2f} kN, impulse {base[4] / 1e3:.1f} kN*s; "
+              f"gain {100.0 * (te / base[3] - 1.0):.2f} %", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

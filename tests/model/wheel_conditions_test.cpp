@@ -1,0 +1,135 @@
+// Tests of the full model's per-wheel rail cleaning and true wheel radii against checks
+// independent of the code: cleaning levels from the URDF's axle positions and the model's
+// formula written out by hand, results unchanged with the options off, a free-rolling wheel
+// of a larger true radius (ω·r_true = V, so the nominal-radius estimate is r/r_true − 1), the
+// weight carried whatever the radii; and the loader's refusal of bad keys.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "io/scenario_loader.h"
+#include "support/scenario_runs.h"
+
+namespace locosim {
+namespace {
+
+using test::kConfigs;
+using test::runInMemory;
+
+std::string editedConfig(const std::string& file, const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = test::readFile(kConfigs + file);
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+TEST(RailCleaningModel, SwitchedOffGivesBitIdenticalResults) {
+  const std::vector<std::pair<std::string, std::string>> shorten = {{"  duration_s: 13.0 ", "  duration_s: 0.3 "}};
+  const MemoryResults plain =
+      runInMemory(loadScenarioText(editedConfig("wet_patch_no_cleaning.yaml", shorten), kConfigs + "wet_patch_no_cleaning.yaml"));
+  auto edits = shorten;
+  edits.push_back({"    - {from_m: 115.0, condition: dry}", "    - {from_m: 115.0, condition: dry}\n  cleaning: {enabled: false}"});
+  const MemoryResults off =
+      runInMemory(loadScenarioText(editedConfig("wet_patch_no_cleaning.yaml", edits), kConfigs + "wet_patch_no_cleaning.yaml"));
+  ASSERT_EQ(plain.rows(), off.rows());
+  for (const char* path : {"/vehicle/tractive_effort", "/axles/creep", "/wheels/normal_load", "/wheels/creep_force"})
+    for (int c = 0; c < (std::string(path).rfind("/wheels", 0) == 0 ? 12 : 1); ++c) {
+      const std::vector<double> a = plain.series(path, c), b = off.series(path, c);
+      for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << path << " column " << c << " row " << i;
+    }
+}
+
+TEST(RailCleaningModel, TrailingWheelsSeeTheCleaningOfTheWheelsAhead) {
+  // The whole track wet; η = 0.3, L = 20 m (the config); axle centres from the URDF: bogie
+  // centres at ±6.75 m, axles 1.9 m either side of the middle axle.
+  const std::string text = editedConfig("wet_patch_cleaning.yaml", {{"  duration_s: 13.0 ", "  duration_s: 0.2 "},
+                                                                     {"    - {from_m: 0.0, condition: dry}", "    - {from_m: 0.0, condition: wet}"}});
+  const MemoryResults r = runInMemory(loadScenarioText(text, kConfigs + "wet_patch_cleaning.yaml"));
+  const double x[6] = {8.65, 6.75, 4.85, -4.85, -6.75, -8.65};
+  for (int k = 0; k < 6; ++k) {
+    double left = 1.0;
+    for (int j = 0; j < k; ++j) left *= 1.0 - 0.3 * std::exp(-(x[j] - x[k]) / 20.0);
+    const double expected = 1.0 - left;
+    for (int side = 0; side < 2; ++side) {
+      const double c = r.series("/wheels/cleaning_level", 2 * k + side).back();
+      const double mu = r.series("/wheels/friction_coefficient_static", 2 * k + side).back();
+      std::printf("[cleaning] axle %d %s: c = %.4f (expected %.4f), mu_s = %.4f\n", k + 1, side ? "right" : "left", c, expected, mu);
+      EXPECT_NEAR(c, expected, 1e-4);
+      EXPECT_NEAR(mu, 0.30 + expected * (0.47 - 0.30), 2e-5);  // wet blended towards dry
+    }
+  }
+}
+
+TEST(WheelRadiusModel, LargerFreeRollingWheelTurnsSlowerAndTheNominalEstimateIsBiased) {
+  Scenario sc = loadScenario(kConfigs + "case1_locomotive.yaml");
+  sc.notch = NotchSchedule({{0.0, 0.0}});  // no torque: the wheels roll freely
+  sc.simulation.duration_s = 3.0;
+  const double r = sc.locomotive->wheelRadius_m(), error = 0.02 * r;  // a 2 % larger axle 1
+  sc.wheel_radius_error_m[0] = sc.wheel_radius_error_m[1] = error;
+  const MemoryResults res = runInMemory(sc);
+  const double V = res.series("/vehicle/speed").back();
+  // Free rolling: ω·(r + Δr) = V, so the estimate with the nominal radius is r/(r + Δr) − 1.
+  const double estimated = res.series("/axles/wheel_speed", 0).back() / V - 1.0;
+  const double expected = r / (r + error) - 1.0;
+  std::printf("[radius] axle 1 +2 %%: true creep %.2e, estimated %.5f (expected %.5f); axle 2 estimated %.2e\n",
+              res.series("/wheels/creep", 0).back(), estimated, expected, res.series("/axles/wheel_speed", 1).back() / V - 1.0);
+  EXPECT_NEAR(estimated, expected, 1e-5);
+  EXPECT_NEAR(res.series("/wheels/creep", 0).back(), 0.0, 1e-5);
+  EXPECT_NEAR(res.series("/axles/wheel_speed", 1).back() / V - 1.0, 0.0, 1e-5);
+  // The weight is carried whatever the radii; the larger axle carries more than the others.
+  double sum = 0.0;
+  for (int w = 0; w < 12; ++w) sum += res.series("/wheels/normal_load", w).back();
+  const double weight = sc.locomotive->totalMass_kg() * 9.81;
+  EXPECT_NEAR(sum, weight, 1e-3 * weight);
+  EXPECT_GT(res.series("/axles/normal_load", 0).back(), res.series("/axles/normal_load", 1).back());
+}
+
+TEST(WheelConditionsConfig, BadKeysAreRefusedWithTheirName) {
+  const std::string base = test::readFile(kConfigs + "case1_locomotive.yaml");
+  auto refusal = [&](const std::string& extra) {
+    try {
+      loadScenarioText(base + extra, kConfigs + "case1_locomotive.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("wheels:\n  radius_error_mm: {axle7_left: 1.0}\n").find("axle7_left"), std::string::npos);
+  EXPECT_NE(refusal("wheels:\n  radius_error_mm: {axle1_middle: 1.0}\n").find("axle1_middle"), std::string::npos);
+  EXPECT_NE(refusal("wheels:\n  radius_error_mm: {axle1: 80.0}\n").find("radius_error_mm"), std::string::npos);
+  std::string with_cleaning = base;
+  with_cleaning.replace(with_cleaning.find("    - {from_s: 8.0, condition: dry}"), 35,
+                        "    - {from_s: 8.0, condition: dry}\n  cleaning: {limit_condition: icy}");
+  try {
+    loadScenarioText(with_cleaning, kConfigs + "case1_locomotive.yaml");
+    FAIL() << "expected a refusal of limit_condition";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("limit_condition"), std::string::npos) << e.what();
+  }
+  std::string with_sanding = base;
+  with_sanding.replace(with_sanding.find("    - {from_s: 8.0, condition: dry}"), 35,
+                       "    - {from_s: 8.0, condition: dry}\n  sanding: {from_s: 6.0, until_s: 5.0}");
+  try {
+    loadScenarioText(with_sanding, kConfigs + "case1_locomotive.yaml");
+    FAIL() << "expected a refusal of until_s";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("until_s"), std::string::npos) << e.what();
+  }
+  with_sanding = base;
+  with_sanding.replace(with_sanding.find("    - {from_s: 8.0, condition: dry}"), 35,
+                       "    - {from_s: 8.0, condition: dry}\n  sanding: {from_s: 6.0}");
+  const Scenario sc = loadScenarioText(with_sanding, kConfigs + "case1_locomotive.yaml");
+  EXPECT_GE(sc.friction.find("sanded"), 0);  // the built-in sanded condition is defined
+  EXPECT_TRUE(sc.rail_cleaning.sanding.enabled);
+}
+
+}  // namespace
+}  // namespace locosim
