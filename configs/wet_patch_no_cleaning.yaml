@@ -1,4 +1,4 @@
-# Scenario (b): a 50 m wet patch on a dry rail, met at a constant 40 km/h in notch 8 (full Co-Co
+# Scenario (b): a 50 m wet patch (wet rail with a contaminant film) on a dry rail, met at a constant 40 km/h in notch 8 (full Co-Co
 # model, planar). Each wheel sees the friction at its own position, so axle 1 enters the patch
 # first and axle 6 (17.3 m behind) 1.56 s later.
 # Without rail cleaning: every axle sees the same wet rail (the reference for wet_patch_cleaning.yaml).
@@ -55,9 +55,13 @@ friction:
   conditions:                  # SPEC.md Table 6.2 (also built in; listed here to be explicit)
     dry: {mu_s: 0.47, A: 0.44, B_s_per_m: 0.7, kA: 0.6, kS: 0.15}
     wet: {mu_s: 0.30, A: 0.38, B_s_per_m: 0.1, kA: 0.29, kS: 0.09}
+    # The patch: a wet rail with a contaminant film (assumed values, docs/rail_cleaning.md). The
+    # reference wet rail carries notch 8 at 40 km/h (0.20 used, below its limit), so on it the
+    # patch would limit nothing.
+    wet_film: {mu_s: 0.18, A: 0.40, B_s_per_m: 0.3, kA: 0.2, kS: 0.06}
   schedule:                    # by position of each wheel centre along the track [m]
     - {from_m: 0.0, condition: dry}
-    - {from_m: 65.0, condition: wet}     # axle 1 (x = 8.65 m at t = 0) enters at 5.07 s
+    - {from_m: 65.0, condition: wet_film}  # axle 1 (x = 8.65 m at t = 0) enters at 5.07 s
     - {from_m: 115.0, condition: dry}    # a 50 m wet patch; axle 6 (x = -8.65 m) leaves at 11.13 s
 
 control:
@@ -68,4 +72,4 @@ control:
   configuration: axle          # locomotive | bogie | axle: one PI controller per axle (Fig 6.8)
   creep_target:
     type: per_condition        # s_opt by rail condition
-    values: {dry: 0.07, wet: 0.15}
+    values: {dry: 0.07, wet: 0.15, wet_film: 0.15}

@@ -3,13 +3,15 @@
 
 Usage: /usr/bin/python3 scripts/wet_patch_report.py CLEANING.h5 [NO_CLEANING.h5] [-o REPORT.csv]
 
-The patch is the first `wet` segment of the run's friction.schedule (by position, from_m) up
-to the next segment. For each axle, in axle order (axle 1 leading): its entry time, first
+The patch is the first segment of the run's friction.schedule (by position, from_m) whose
+condition differs from the first segment's, up to the next segment. For each axle, in axle order (axle 1 leading): its entry time, first
 from the model's geometry, (x_patch − x_axle)/V with x_axle the axle's position at t = 0
 (/model@axle_x) and V the mean speed, then measured (the first row at which the axle centre
 has passed x_patch); the time of its creep peak (/axles/creep, largest within 1.5 s after
 entry) and that peak; the peak's delay after axle 1's against the axle spacing ÷ speed (the
-offset the geometry predicts) and the difference in control periods; the axle's mean
+offset the geometry predicts) and the difference in control periods (a creep peak is a slip
+only where the patch limits the axle's adhesion: in a cleaned run the trailing axles' "peaks"
+are the largest creep of a window without slip); the axle's mean
 adhesion (/axles/mu_est = creep force / normal load) while it is in the patch and its ratio
 to axle 1's. With a second file (the same run without cleaning): each axle's mean adhesion
 in it and the gain, and on the last rows the tractive effort while any axle is in the patch,
@@ -28,13 +30,13 @@ import locosim_results as lr  # noqa: E402
 
 
 def patch_of(path):
-    """(start, end) [m] of the first wet segment of the position schedule."""
+    """(start, end) [m]: the first segment of the position schedule whose condition is not the first one's."""
     schedule = lr.config(path)["friction"]["schedule"]
     for i, seg in enumerate(schedule):
-        if "from_m" in seg and seg["condition"] == "wet":
+        if "from_m" in seg and seg["condition"] != schedule[0]["condition"]:
             end = float(schedule[i + 1]["from_m"]) if i + 1 < len(schedule) else float("inf")
             return float(seg["from_m"]), end
-    raise lr.ResultError(f"{path}: friction.schedule has no wet segment by position (from_m)")
+    raise lr.ResultError(f"{path}: friction.schedule has no patch by position (from_m) of another condition")
 
 
 def axle_runs(path):
@@ -79,19 +81,23 @@ def main():
     rows, V, period, te, impulse, span = axle_runs(a.cleaning)
     base = axle_runs(a.no_cleaning) if a.no_cleaning else None
     out = []
+    runs = [("", rows)] + ([("_no_cleaning", base[0])] if base else [])
     for k, r in enumerate(rows):
-        delay = r["creep_peak_s"] - rows[0]["creep_peak_s"]
-        predicted = (rows[0]["x_axle_m"] - r["x_axle_m"]) / V
         row = {"axle": r["axle"], "entry_predicted_s": round(r["entry_predicted_s"], 4), "entry_s": round(r["entry_s"], 4),
-               "creep_peak_s": round(r["creep_peak_s"], 4), "creep_peak": round(r["creep_peak"], 5),
-               "peak_delay_s": round(delay, 4), "spacing_over_speed_s": round(predicted, 4),
-               "delay_error_control_periods": round((delay - predicted) / period, 1),
-               "mu_in_patch": round(r["mu_in_patch"], 5), "mu_vs_axle1": round(r["mu_in_patch"] / rows[0]["mu_in_patch"], 4)}
+               "entry_error_control_periods": round((r["entry_s"] - r["entry_predicted_s"]) / period, 1),
+               "spacing_over_speed_s": round((rows[0]["x_axle_m"] - r["x_axle_m"]) / V, 4)}
+        for suffix, run in runs:
+            q = run[k]
+            delay = q["creep_peak_s"] - run[0]["creep_peak_s"]
+            row[f"creep_peak{suffix}"] = round(q["creep_peak"], 5)
+            row[f"creep_peak_s{suffix}"] = round(q["creep_peak_s"], 4)
+            row[f"peak_after_entry_s{suffix}"] = round(q["creep_peak_s"] - q["entry_s"], 4)
+            row[f"peak_delay_s{suffix}"] = round(delay, 4)
+            row[f"delay_error_control_periods{suffix}"] = round((delay - row["spacing_over_speed_s"]) / period, 1)
+            row[f"mu_in_patch{suffix}"] = round(q["mu_in_patch"], 5)
+            row[f"mu_vs_axle1{suffix}"] = round(q["mu_in_patch"] / run[0]["mu_in_patch"], 4)
         if base:
-            b = base[0][k]
-            row["mu_in_patch_no_cleaning"] = round(b["mu_in_patch"], 5)
-            row["mu_gain_pct"] = round(100.0 * (r["mu_in_patch"] / b["mu_in_patch"] - 1.0), 2)
-            row["creep_peak_no_cleaning_s"] = round(b["creep_peak_s"], 4)
+            row["mu_gain_pct"] = round(100.0 * (r["mu_in_patch"] / base[0][k]["mu_in_patch"] - 1.0), 2)
         out.append(row)
     lr.write_rows(out, a.output)
     print(f"# speed {V * 3.6:.2f} km/h; patch from axle 1 entry {span[0]:.3f} s to axle 6 exit {span[1]:.3f} s", file=sys.stderr)

@@ -27,7 +27,7 @@ TEST(RailCleaning, WithoutRecoveryEachWheelRemovesItsShareOfWhatIsLeft) {
 
 TEST(RailCleaning, RunningBackwardsTheLastWheelLeads) {
   const std::vector<double> forward = railCleaningLevels({5.0, 3.0, 0.0}, +1.0, 0.4, 10.0);
-  const std::vector<double> backward = railCleaningLevels({0.0, 3.0, 5.0}, -1.0, 0.4, 10.0);
+  const std::vector<double> backward = railCleaningLevels({-5.0, -3.0, 0.0}, -1.0, 0.4, 10.0);  // mirrored
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(forward[k], backward[k], 1e-15);
   EXPECT_DOUBLE_EQ(railCleaningLevels({5.0, 0.0}, -1.0, 0.4, 10.0)[1], 0.0);
 }

@@ -75,15 +75,18 @@ TEST(WheelRadiusModel, LargerFreeRollingWheelTurnsSlowerAndTheNominalEstimateIsB
   const double r = sc.locomotive->wheelRadius_m(), error = 0.02 * r;  // a 2 % larger axle 1
   sc.wheel_radius_error_m[0] = sc.wheel_radius_error_m[1] = error;
   const MemoryResults res = runInMemory(sc);
+  // Free rolling: ω·(r + Δr) = V_wheel, so the estimate with the nominal radius is r/(r + Δr) − 1.
+  // Against axle 2 (nominal wheels, the same V_wheel): ω_1·r/(ω_2·r) − 1, which the carbody's
+  // small speed difference to the wheelsets (2.5·10⁻⁵ at 3 s, still settling) leaves out.
   const double V = res.series("/vehicle/speed").back();
-  // Free rolling: ω·(r + Δr) = V, so the estimate with the nominal radius is r/(r + Δr) − 1.
-  const double estimated = res.series("/axles/wheel_speed", 0).back() / V - 1.0;
+  const double estimated = res.series("/axles/wheel_speed", 0).back() / res.series("/axles/wheel_speed", 1).back() - 1.0;
   const double expected = r / (r + error) - 1.0;
-  std::printf("[radius] axle 1 +2 %%: true creep %.2e, estimated %.5f (expected %.5f); axle 2 estimated %.2e\n",
+  std::printf("[radius] axle 1 +2 %%: true creep %.2e, estimated against axle 2 %.6f (expected %.6f); axle 2 against the "
+              "carbody speed %.2e\n",
               res.series("/wheels/creep", 0).back(), estimated, expected, res.series("/axles/wheel_speed", 1).back() / V - 1.0);
-  EXPECT_NEAR(estimated, expected, 1e-5);
+  EXPECT_NEAR(estimated, expected, 1e-6);
   EXPECT_NEAR(res.series("/wheels/creep", 0).back(), 0.0, 1e-5);
-  EXPECT_NEAR(res.series("/axles/wheel_speed", 1).back() / V - 1.0, 0.0, 1e-5);
+  EXPECT_NEAR(res.series("/wheels/creep", 2).back(), 0.0, 1e-5);
   // The weight is carried whatever the radii; the larger axle carries more than the others.
   double sum = 0.0;
   for (int w = 0; w < 12; ++w) sum += res.series("/wheels/normal_load", w).back();
