@@ -13,7 +13,8 @@ mean tractive effort over the dry part before the wet section (4–6 s), the wet
 and the dry part after it (8–10 s); the difference the error makes [kN and %]; per controller
 the reference axle (/control/reference_axle) most often chosen in each part; axle 1's true
 creep (/wheels/creep, mean of its wheels) and the creep its controller sees with the nominal
-radius (/axles/wheel_speed / V − 1), both mean over 4–6 s.
+radius (/axles/wheel_speed / V − 1), both mean over 4–6 s, and axle 1's normal load there (a
+larger wheel lifts its bogie corner in the planar model and takes load from the other axles).
 Reads through scripts/locosim_results.py; units in the column names.
 """
 
@@ -62,6 +63,7 @@ def figures(path):
     V = vehicle["speed"].values[w]
     out["axle1_true_creep_dry"] = float(0.5 * (wheels["creep[wheel=1L]"].values[w] + wheels["creep[wheel=1R]"].values[w]).mean())
     out["axle1_estimated_creep_dry"] = float((axles["wheel_speed[axle=1]"].values[w] / V - 1.0).mean())
+    out["axle1_load_dry_kN"] = float(axles["normal_load[axle=1]"].values[w].mean()) / 1e3
     return out
 
 
@@ -103,6 +105,8 @@ def main():
         row["axle1_true_creep_dry_error"] = round(err["axle1_true_creep_dry"], 5)
         row["axle1_estimated_creep_dry_error"] = round(err["axle1_estimated_creep_dry"], 5)
         row["axle1_true_creep_dry_nominal"] = round(n["axle1_true_creep_dry"], 5)
+        row["axle1_load_dry_nominal_kN"] = round(n["axle1_load_dry_kN"], 2)
+        row["axle1_load_dry_error_kN"] = round(err["axle1_load_dry_kN"], 2)
         rows.append(row)
     lr.write_rows(rows, a.output)
 
