@@ -38,6 +38,13 @@ PolachFriction blendFriction(const PolachFriction& a, const PolachFriction& b, d
                         u * a.reduction_kS + weight * b.reduction_kS};
 }
 
+PolachFriction raiseFriction(const PolachFriction& a, const PolachFriction& b, double weight) {
+  auto up = [weight](double from, double to) { return from + weight * std::max(0.0, to - from); };
+  auto down = [weight](double from, double to) { return from + weight * std::min(0.0, to - from); };
+  return PolachFriction{up(a.mu_static, b.mu_static), up(a.ratio_A, b.ratio_A), down(a.decay_B_s_per_m, b.decay_B_s_per_m),
+                        up(a.reduction_kA, b.reduction_kA), up(a.reduction_kS, b.reduction_kS)};
+}
+
 RailSurfaceConditions::RailSurfaceConditions(const RailCleaningSettings& settings, std::vector<PolachFriction> friction,
                                              int wheels_per_rail)
     : settings_(settings), friction_(std::move(friction)), cleaning_(wheels_per_rail, 0.0), sand_(wheels_per_rail, 0.0) {}
@@ -57,7 +64,7 @@ void RailSurfaceConditions::update(double time_s, const std::vector<double>& pos
 PolachFriction RailSurfaceConditions::friction(int index, int condition) const {
   PolachFriction f = friction_[condition];
   if (settings_.enabled) f = blendFriction(f, friction_[settings_.limit_condition], cleaning_[index]);
-  if (settings_.sanding.enabled && sand_[index] > 0.0) f = blendFriction(f, friction_[settings_.sanding.condition], sand_[index]);
+  if (settings_.sanding.enabled && sand_[index] > 0.0) f = raiseFriction(f, friction_[settings_.sanding.condition], sand_[index]);
   return f;
 }
 

@@ -9,8 +9,11 @@
 //     c_k = 1 − Π_{j ahead of k on the same rail} (1 − η·exp(−d_jk/L)).
 //   Sanding: the sander in front of the leading axle lays sand of level σ_0 on both rails; the
 //   wheel at distance d behind the leading axle sees σ_k = σ_0·exp(−d/L_sand).
-//   Blend of every Polach parameter p (μ_s, A, B, k_A, k_S), linear and so continuous in c, σ:
-//     p_clean = (1 − c)·p_condition + c·p_limit,   p = (1 − σ)·p_clean + σ·p_sanded.
+//   Cleaning blends every Polach parameter p (μ_s, A, B, k_A, k_S) linearly, continuous in c:
+//     p_clean = (1 − c)·p_condition + c·p_limit.
+//   Sand only raises the friction: each parameter moves by σ towards the sanded one only in the
+//   direction that raises friction (μ_s, A, k_A, k_S up, B down), continuous in σ:
+//     p = p_clean + σ·max(0, p_sanded − p_clean)   (B: min instead of max).
 // Frame: positions along the track [m], forward (direction of travel +1) increasing.
 #pragma once
 
@@ -50,6 +53,10 @@ std::vector<double> sandLevels(const std::vector<double>& positions, double dire
 
 /// (1 − weight)·a + weight·b for each Polach parameter; weight in 0…1.
 PolachFriction blendFriction(const PolachFriction& a, const PolachFriction& b, double weight);
+
+/// `a` moved by `weight` towards `b` in the parameters where `b` has more friction (μ_s, A,
+/// k_A, k_S larger, B smaller); the others kept.
+PolachFriction raiseFriction(const PolachFriction& a, const PolachFriction& b, double weight);
 
 /// The friction state of the wheels of one locomotive, updated at each force evaluation.
 class RailSurfaceConditions {

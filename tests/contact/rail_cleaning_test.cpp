@@ -65,6 +65,16 @@ TEST(RailCleaning, BlendHitsBothConditionsAtItsEndsAndIsContinuous) {
               polachFrictionCoefficient(blendFriction(wet, dry, w), 1.0), 1e-9);
 }
 
+TEST(Sanding, SandNeverLowersTheFriction) {
+  const FrictionLibrary library = FrictionLibrary::withReferenceConditions();
+  const PolachFriction dry = library.get(library.find("dry")).parameters;
+  const PolachFriction sanded_dry = raiseFriction(dry, kSandedRail, 1.0);
+  EXPECT_EQ(sanded_dry.mu_static, 0.47);            // the sanded 0.40 is below dry: kept
+  EXPECT_DOUBLE_EQ(sanded_dry.decay_B_s_per_m, 0.3);  // less decay with slip: raised friction
+  for (double w : {0.0, 0.5, 1.0, 2.0, 5.0})
+    EXPECT_GE(polachFrictionCoefficient(sanded_dry, w), polachFrictionCoefficient(dry, w) - 1e-15) << w;
+}
+
 TEST(RailSurfaceConditions, SandingOnlyInsideItsTimeWindowAndCleaningBeforeSand) {
   FrictionLibrary library = FrictionLibrary::withReferenceConditions();
   const int sanded = library.define("sanded", kSandedRail);

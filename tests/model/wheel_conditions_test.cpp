@@ -68,6 +68,22 @@ TEST(RailCleaningModel, TrailingWheelsSeeTheCleaningOfTheWheelsAhead) {
   }
 }
 
+TEST(RailCleaningModel, SpatialModelCleansByChainage) {
+  // The same law along the track in the 3-D model: its wheelsets' chainages differ by the URDF's
+  // axle positions. A dry rail cleaned towards dry: μ_s stays 0.47.
+  const std::string text = editedConfig("tangent_spatial.yaml", {{"  duration_s: 10.0 ", "  duration_s: 0.1 "},
+                                                                  {"    - {from_s: 0.0, condition: dry}",
+                                                                   "    - {from_s: 0.0, condition: dry}\n  cleaning: {}"}});
+  const MemoryResults r = runInMemory(loadScenarioText(text, kConfigs + "tangent_spatial.yaml"));
+  const double x[6] = {8.65, 6.75, 4.85, -4.85, -6.75, -8.65};
+  for (int k = 0; k < 6; ++k) {
+    double left = 1.0;
+    for (int j = 0; j < k; ++j) left *= 1.0 - 0.3 * std::exp(-(x[j] - x[k]) / 20.0);
+    EXPECT_NEAR(r.series("/wheels/cleaning_level", 2 * k + 1).back(), 1.0 - left, 1e-4) << "axle " << k + 1;
+    EXPECT_NEAR(r.series("/wheels/friction_coefficient_static", 2 * k).back(), 0.47, 1e-12);
+  }
+}
+
 TEST(WheelRadiusModel, LargerFreeRollingWheelTurnsSlowerAndTheNominalEstimateIsBiased) {
   Scenario sc = loadScenario(kConfigs + "case1_locomotive.yaml");
   sc.notch = NotchSchedule({{0.0, 0.0}});  // no torque: the wheels roll freely
@@ -93,6 +109,27 @@ TEST(WheelRadiusModel, LargerFreeRollingWheelTurnsSlowerAndTheNominalEstimateIsB
   const double weight = sc.locomotive->totalMass_kg() * 9.81;
   EXPECT_NEAR(sum, weight, 1e-3 * weight);
   EXPECT_GT(res.series("/axles/normal_load", 0).back(), res.series("/axles/normal_load", 1).back());
+}
+
+TEST(WheelRadiusModel, SpatialLeftRightDifferenceSteersTheWheelsetOffCentre) {
+  // Axle 1's left wheel 0.5 mm larger, coasting at 40 km/h on straight track. Pure rolling needs
+  // equal rolling radii, so the wheelset runs to the right until the profiles' radius difference
+  // cancels the error: Δr(y) = 2λ·y = −0.5 mm, y = −0.5 mm/(2λ). With the equivalent conicity
+  // of S1002 on 60E1 at 1 mm amplitude (docs/wheel_rail_contact.md: λ = 0.360), y = −0.694 mm.
+  // Tolerance ±25 %: Δr(y) is not linear near the centre (λ is 0.224 at 2 mm) and the bogie's
+  // guidance holds the wheelset against a small residual radius difference.
+  const std::string text = editedConfig("tangent_spatial.yaml", {{"  duration_s: 10.0 ", "  duration_s: 2.0 "},
+                                                                  {"    - {time_s: 2.0, notch: 8}", "    - {time_s: 2.0, notch: 0}"}}) +
+                           "\nwheels:\n  radius_error_mm: {axle1_left: 0.5}\n";
+  const MemoryResults r = runInMemory(loadScenarioText(text, kConfigs + "tangent_spatial.yaml"));
+  const double y = r.series("/axles/lateral_displacement", 0).back();
+  const double residual = r.series("/wheels/rolling_radius", 0).back() - r.series("/wheels/rolling_radius", 1).back();
+  std::printf("[radius] spatial axle 1 left +0.5 mm: y = %.4f mm (from lambda(1 mm): -0.694 mm), r_L - r_R = %.4f mm; "
+              "axle 4 (nominal) y = %.2e mm\n",
+              1e3 * y, 1e3 * residual, 1e3 * r.series("/axles/lateral_displacement", 3).back());
+  EXPECT_NEAR(y, -0.694e-3, 0.25 * 0.694e-3);
+  EXPECT_LT(std::fabs(residual), 0.1 * 0.5e-3);  // the rolling radii nearly equal: the error is cancelled
+  EXPECT_LT(std::fabs(r.series("/axles/lateral_displacement", 3).back()), 2e-5);  // the other bogie stays central
 }
 
 TEST(WheelConditionsConfig, BadKeysAreRefusedWithTheirName) {
