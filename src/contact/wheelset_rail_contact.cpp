@@ -66,7 +66,8 @@ std::array<double, 2> ridgeReduction(double offset, double ridge_gap, double gap
 WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const TrackFrame& frame,
                                           const WheelsetContactTable& table,
                                           const WheelsetContactSettings& settings,
-                                          const std::array<PolachFriction, 2>& friction) {
+                                          const std::array<PolachFriction, 2>& friction,
+                                          const RailDeviation* rails) {
   const Vec3 t = toVec3(frame.tangent()), l = toVec3(frame.lateral()), n = toVec3(frame.normal());
   const Vec3 origin = toVec3(frame.position);
   const Vec3 centre = motion.position;
@@ -76,31 +77,23 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
 
   WheelsetContactResult out;
   const Vec3 d = centre - origin;
-  const double y = SimTK::dot(d, l);
-  out.lateral_displacement_m = y;
+  const double wheelset_y = SimTK::dot(d, l);
+  out.lateral_displacement_m = wheelset_y;
   out.height_m = SimTK::dot(d, n);
   out.roll_rad = std::asin(std::clamp(SimTK::dot(e_axle, n), -1.0, 1.0));
   out.yaw_rad = std::atan2(-SimTK::dot(e_axle, t), SimTK::dot(e_axle, l));
 
-  TableEntry entry;
-  if (!table.lookup(y, entry)) {
-    std::ostringstream msg;
-    msg << "wheelset beyond the contact table (|y| = " << std::abs(y) * 1e3 << " mm > "
-        << table.halfRange_m() * 1e3 << " mm): flange climb or derailment";
-    throw SimulationError(msg.str());
-  }
-  // The table node nearest to y (the candidate points come from it and its neighbours).
   const auto& nodes = table.entries();
-  const long nearest = std::clamp(std::lround((y + table.halfRange_m()) / table.step_m()), 0L,
-                                  static_cast<long>(nodes.size()) - 1);
 
   // Rates relative to the track: the frame turns at angular_rate_per_m per metre travelled.
   const Vec3 frame_rate = toVec3(frame.angular_rate_per_m) * SimTK::dot(v, t);
   // The roll rate is that of the axle's tilt e·n, so the spin (along e) does not enter it even
   // when the wheelset is yawed: d(e·n)/dt = ((ω − ω_track) × e)·n.
   const double roll_rate = SimTK::dot(SimTK::cross(w - frame_rate, e_axle), n) / std::cos(out.roll_rad);
-  const double height_rate = SimTK::dot(v, n) - y * SimTK::dot(frame_rate, t);
-  const double lateral_rate = SimTK::dot(v, l);
+  const double wheelset_height_rate = SimTK::dot(v, n) - wheelset_y * SimTK::dot(frame_rate, t);
+  const double wheelset_lateral_rate = SimTK::dot(v, l);
+  // The chainage rate, at which each contact runs along its rail's deviation.
+  const double chainage_rate = SimTK::dot(v, t);
 
   // Downwards in the wheel's plane: −n without its component along the axle.
   Vec3 down = -n - SimTK::dot(-n, e_axle) * e_axle;
@@ -111,6 +104,30 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;  // + left
     WheelRailResult& wheel = out.wheels[side];
+    // This wheel relative to ITS rail: a rail displaced by (Δy, Δz) in the track frame is, for
+    // the wheel on it, the nominal rail under a wheelset displaced by (−Δy, −Δz) (a rigid
+    // translation: the wheel's profile and roll are the same). The rail's roll and yaw from the
+    // deviation are neglected (docs/track_irregularities.md, "In the spatial contact"); the rail
+    // material is at rest, so the creepages need no rail velocity, but the gap changes at the
+    // rate of the deviation along the path of the contact, V·d(Δ)/ds.
+    const double y = rails ? wheelset_y - rails->lateral_m[side] : wheelset_y;
+    const double height = rails ? out.height_m - rails->vertical_m[side] : out.height_m;
+    const double lateral_rate =
+        rails ? wheelset_lateral_rate - chainage_rate * rails->lateral_slope[side] : wheelset_lateral_rate;
+    const double height_rate =
+        rails ? wheelset_height_rate - chainage_rate * rails->vertical_slope[side] : wheelset_height_rate;
+    TableEntry entry;
+    if (!table.lookup(y, entry)) {
+      std::ostringstream msg;
+      msg << "wheelset beyond the contact table (|y| = " << std::abs(y) * 1e3 << " mm > "
+          << table.halfRange_m() * 1e3 << " mm";
+      if (rails) msg << " relative to the " << (side == 0 ? "left" : "right") << " rail";
+      msg << "): flange climb or derailment";
+      throw SimulationError(msg.str());
+    }
+    // The table node nearest to y (the candidate points come from it and its neighbours).
+    const long nearest = std::clamp(std::lround((y + table.halfRange_m()) / table.step_m()), 0L,
+                                    static_cast<long>(nodes.size()) - 1);
     // Candidate points: those of the nodes within ±kCandidateNodes of y, one per region of the
     // wheel (points within 1 mm of each other on the wheel profile are one region, described by
     // the interpolated entry where it has that point, else by the nearest node that does), each
@@ -140,7 +157,7 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
           break;
         }
       candidates[c].gap = table.geometry().verticalGap(side == 0 ? 1 : -1, y, cos_roll, sin_roll,
-                                                       candidates[c].point->wheel_profile_y_m) + out.height_m;
+                                                       candidates[c].point->wheel_profile_y_m) + height;
     }
     std::sort(candidates.begin(), candidates.begin() + count,
               [](const Candidate& a, const Candidate& b) { return a.gap < b.gap; });
@@ -158,7 +175,7 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     if (online_weight > 0.0) {
       const ContactGeometry& geometry = table.geometry();
       const int side_sign = side == 0 ? 1 : -1;
-      const WheelContactPoints found = geometry.pointsAt(side_sign, y, out.roll_rad, out.height_m);
+      const WheelContactPoints found = geometry.pointsAt(side_sign, y, out.roll_rad, height);
       for (const ContactPoint* p : {&found.first, &found.second}) {
         if (!p->present) continue;
         // The overlap around the point of least gap, sampled every 0.1 mm of the wheel profile:
@@ -171,14 +188,14 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         for (int direction : {-1, 1})
           for (int k = direction < 0 ? 0 : 1; k <= kOverlapSamples; ++k) {
             const double u = p->wheel_profile_y_m + direction * k * kOverlapStep_m;
-            const double penetration = offset - (geometry.verticalGap(side_sign, y, c, s, u) + out.height_m);
+            const double penetration = offset - (geometry.verticalGap(side_sign, y, c, s, u) + height);
             if (!(penetration > 0.0)) break;
             const double w = penetration * std::sqrt(penetration);
             weight += w;
             moment += w * u;
           }
         const ContactPoint centroid =
-            weight > 0.0 ? geometry.pointAt(side_sign, y, out.roll_rad, out.height_m, moment / weight) : *p;
+            weight > 0.0 ? geometry.pointAt(side_sign, y, out.roll_rad, height, moment / weight) : *p;
         if (online_count > 0 && weight > 0.0 &&
             std::abs(centroid.wheel_profile_y_m - online[0].wheel_profile_y_m) < kOverlapSamples * kOverlapStep_m)
           continue;  // the second minimum lies in the first one's overlap
@@ -201,7 +218,7 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     // (docs/wheel_rail_contact.md, "Near-conformal contact").
     auto ridgeReductionOf = [&](const Candidate* c, int set_count) {
       if (set_count < 2 || !std::isfinite(c[0].gap) || !std::isfinite(c[1].gap)) return std::array<double, 2>{0.0, 0.0};
-      const double ridge_gap = largestGapBetween(table.geometry(), side == 0 ? 1 : -1, y, out.roll_rad, out.height_m,
+      const double ridge_gap = largestGapBetween(table.geometry(), side == 0 ? 1 : -1, y, out.roll_rad, height,
                                                  c[0].point->wheel_profile_y_m, c[1].point->wheel_profile_y_m);
       return ridgeReduction(settings.vertical_offset_m[side], ridge_gap, c[0].gap, c[1].gap);
     };

@@ -68,12 +68,24 @@ struct WheelsetContactResult {
   SimTK::Vec3 force{0}, moment_about_centre{0};  ///< totals on the wheelset
 };
 
+/// The two rails' deviations from the designed track at the wheelset's chainage (track
+/// irregularities, docs/track_irregularities.md), in the track frame: lateral along l (y left),
+/// vertical along n (z up), and their rates per metre of chainage. Index 0 left, 1 right.
+struct RailDeviation {
+  std::array<double, 2> lateral_m{0, 0}, vertical_m{0, 0};
+  std::array<double, 2> lateral_slope{0, 0}, vertical_slope{0, 0};  ///< d/ds [m/m]
+};
+
+/// `rails`: null for the designed (perfect) track; else each wheel's contact is that of the
+/// wheel relative to its own displaced rail (the rail's roll and yaw from the deviation are
+/// neglected; its rate V·d/ds enters the penetration rate, so the normal damping).
 /// Throws SimulationError "wheelset beyond the contact table (|y| = … mm > … mm): flange climb
 /// or derailment" if |y| is beyond the table's half range.
 WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const TrackFrame& frame,
                                           const WheelsetContactTable& table,
                                           const WheelsetContactSettings& settings,
-                                          const std::array<PolachFriction, 2>& friction /* left, right */);
+                                          const std::array<PolachFriction, 2>& friction /* left, right */,
+                                          const RailDeviation* rails = nullptr);
 
 /// The vertical offset of one wheel that makes its contact carry `static_load_N` with the
 /// wheelset centred (y = 0, roll 0) at height `centre_height_m` above the rail tops (i.e. the

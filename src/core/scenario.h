@@ -25,6 +25,7 @@
 #include "powertrain/power_plant.h"
 #include "sensors/sensor_settings.h"
 #include "track/track_design.h"
+#include "track/track_irregularity.h"
 #include "vehicle/train_resistance.h"
 
 namespace locosim {
@@ -103,6 +104,9 @@ struct Scenario {
   /// Chainage of the locomotive frame origin at t = 0 [m]; on the default track as by default on
   /// any: the rear coupler at chainage 5 m.
   double track_start_chainage_m = 0.0;
+  /// The rails' deviations from the designed track (`track_irregularities:`, spatial only);
+  /// null: the perfect track.
+  std::shared_ptr<const TrackIrregularity> irregularity;
   /// The `wheel_rail_contact:` section (spatial only).
   WheelRailContactSettings wheel_rail;
 

@@ -10,7 +10,9 @@
 #include "contact/contact_table.h"
 #include "contact/wheel_rail_profile.h"
 #include "core/errors.h"
+#include "io/irregularity_config.h"
 #include "io/track_config.h"
+#include "model/spatial_mechanics.h"
 
 namespace locosim {
 namespace {
@@ -175,6 +177,40 @@ void readWheelRailContact(const ConfigNode& root, Scenario& sc, double gauge_m, 
   }
 }
 
+/// `track_irregularities:`: the rails' deviations along the track (docs/track_irregularities.md).
+/// Generated over the run's chainage range (the whole track unless the speed is held, when the
+/// run's end is known); a measured table must cover that range.
+void readTrackIrregularities(const ConfigNode& root, Scenario& sc) {
+  const std::string key = "track_irregularities";
+  const ConfigNode node = root.child(key);
+  IrregularitySection section = readIrregularities(node);
+  if (!sc.track)  // the default straight track, made here so that its length is known
+    sc.track = defaultStraightTrack(sc.grade, sc.track_start_chainage_m + 100.0 +
+                                                  std::max(sc.initial_speed_m_s, 30.0) * (sc.simulation.duration_s + 10.0));
+  const double length = sc.track->length();
+  const std::vector<double> axles = sc.locomotive->axleX_m();
+  const double first = std::max(0.0, sc.track_start_chainage_m + *std::min_element(axles.begin(), axles.end()) - 1.0);
+  double last = length;
+  if (sc.motion == MotionMode::ConstantSpeed)
+    last = std::min(length, sc.track_start_chainage_m + *std::max_element(axles.begin(), axles.end()) +
+                                sc.initial_speed_m_s * sc.simulation.duration_s + 10.0);
+  if (section.measured) {
+    const TrackIrregularity& m = *section.measured;
+    sc.input_files.push_back({"track irregularity table", section.data_file});
+    if (m.startChainage() > first || m.endChainage() < last)
+      node.fail("file", "covers chainage " + metres(m.startChainage()) + " … " + metres(m.endChainage()) +
+                            "; expected it to cover the wheelsets' chainages during the run, " + metres(first) +
+                            " … " + metres(last));
+    sc.irregularity = std::make_shared<const TrackIrregularity>(m);
+    return;
+  }
+  try {
+    sc.irregularity = std::make_shared<const TrackIrregularity>(buildIrregularity(section, last));
+  } catch (const ConfigError& e) {
+    throw ConfigError(node.where() + ": " + key + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 ModelDimensions readModelDimensions(const ConfigNode& locomotive_model) {
@@ -184,7 +220,7 @@ ModelDimensions readModelDimensions(const ConfigNode& locomotive_model) {
 
 void readSpatialSections(const ConfigNode& root, Scenario& sc) {
   if (sc.dimensions != ModelDimensions::Spatial) {
-    for (const std::string key : {"track", "wheel_rail_contact"})
+    for (const std::string key : {"track", "wheel_rail_contact", "track_irregularities"})
       if (root.has(key)) refuseSection(root, key, sc);
     return;
   }
@@ -209,6 +245,7 @@ void readSpatialSections(const ConfigNode& root, Scenario& sc) {
     sc.track = std::move(track);
   }
   readWheelRailContact(root, sc, gauge_m, rail_inclination_rad);
+  if (root.has("track_irregularities")) readTrackIrregularities(root, sc);
 }
 
 }  // namespace locosim

@@ -2,6 +2,7 @@
 #include "model/spatial_forces.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "contact/polach.h"
 #include "core/creep_step_guard.h"
@@ -82,8 +83,23 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
     const PolachFriction& friction = settings_.friction[condition];
     const WheelsetMotion motion{X[body].p(), X[body].R(), v[body], w[body]};
     WheelsetContactResult& c = contacts_[axle];
+    const RailDeviation* rails = nullptr;
     try {
-      c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction});
+      if (settings_.irregularity) {
+        // Once per wheelset: the rails' deviations and slopes at its chainage (Hermite).
+        RailIrregularity deviation, slope;
+        settings_.irregularity->railsWithSlopes(followers_[axle].chainage_m(), deviation, slope);
+        RailDeviation& d = rail_deviations_[axle];
+        d.lateral_m = {deviation.left_lateral_m, deviation.right_lateral_m};
+        d.vertical_m = {deviation.left_vertical_m, deviation.right_vertical_m};
+        d.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};
+        d.vertical_slope = {slope.left_vertical_m, slope.right_vertical_m};
+        rails = &d;
+      }
+      c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction}, rails);
+    } catch (const std::out_of_range& e) {
+      throw SimulationError("at t = " + messageNumber(t) + " s, axle " + std::to_string(axle + 1) + " (chainage " +
+                            messageNumber(followers_[axle].chainage_m()) + " m): " + e.what());
     } catch (const SimulationError& e) {
       throw SimulationError("at t = " + messageNumber(t) + " s, axle " + std::to_string(axle + 1) + " (chainage " +
                             messageNumber(followers_[axle].chainage_m()) + " m): " + e.what());

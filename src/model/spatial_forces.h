@@ -1,7 +1,8 @@
 // locosim — the force subsystem of the spatial Co-Co locomotive (a Simbody custom force).
 // Owns, for one realisation of the multibody state: the 3-D spring–dampers
 // (model/spatial_suspension_elements.h), the wheel–rail contact of each wheelset on the
-// designed track at its own chainage (contact/wheelset_rail_contact.h: contact table, Hertz
+// designed track at its own chainage, each wheel on its own rail displaced by the track
+// irregularity there when there is one (contact/wheelset_rail_contact.h: contact table, Hertz
 // normal force from the penetration, Polach combined creep per contact point), the motor
 // torques about each axle with their nose reactions on the bogie, the coupler to the trailing
 // train along the track, the running resistances, and the trailing train's weight on the
@@ -25,6 +26,7 @@
 #include "model/track_follower.h"
 #include "model/wheel_contact.h"
 #include "track/track_design.h"
+#include "track/track_irregularity.h"
 #include "vehicle/train_resistance.h"
 
 namespace locosim {
@@ -40,6 +42,8 @@ struct SpatialForceSettings {
   TrainResistance locomotive_resistance;  ///< on the carbody, at rail level
   TrainResistance train_resistance;       ///< on the trailing-train body
   double train_mass_kg = 0.0;             ///< the trailing train's mass, for its weight on the gradient
+  /// The rails' deviations along the track (track irregularities); null: the designed track.
+  std::shared_ptr<const TrackIrregularity> irregularity;
 };
 
 class SpatialForces : public SimTK::Force::Custom::Implementation {
@@ -65,6 +69,8 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   const std::array<WheelsetContactResult, kAxles>& wheelsetContacts() const { return contacts_; }
   /// Chainage and track frame of each wheelset centre.
   const TrackFollower& wheelsetFollower(int axle_index) const { return followers_[axle_index]; }
+  /// The rails' deviations at each wheelset's chainage (zero without irregularities).
+  const std::array<RailDeviation, kAxles>& railDeviations() const { return rail_deviations_; }
   double couplerForce_N() const { return coupler_force_; }
   double locomotiveResistance_N() const { return locomotive_resistance_; }
   double trainResistance_N() const { return train_resistance_; }
@@ -91,6 +97,7 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   mutable std::vector<ElementReading> readings_;
   mutable std::array<WheelContact, kWheels> wheels_{};
   mutable std::array<WheelsetContactResult, kAxles> contacts_{};
+  mutable std::array<RailDeviation, kAxles> rail_deviations_{};
   mutable double coupler_force_ = 0.0, locomotive_resistance_ = 0.0, train_resistance_ = 0.0, train_weight_ = 0.0;
 };
 

@@ -33,8 +33,10 @@ struct SpatialChannels {
   int lateral_force, y_over_q, creepage_lateral, spin, contact_angle, rolling_radius, wheel_position, rail_position,
       wear, creep_power, normal_power, flange_force, flange;
   int axle_lateral, axle_yaw, axle_roll;
+  int rail_left_vertical = -1, rail_right_vertical = -1, rail_left_lateral = -1, rail_right_lateral = -1;
 
-  SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements) {
+  SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements,
+                  bool irregular) {
     const Coordinate body = bodyCoordinate(d);
     const int nb = body.size();
     l.addCoordinate(body);
@@ -94,6 +96,15 @@ struct SpatialChannels {
                       "wheelset yaw relative to the track tangent, + turned to the left (towards +y); in a left curve a "
                       "leading wheelset turned outwards has a negative angle"});
     axle_roll = l.add({"/axles/roll", "axle", kAxles, "rad", "wheelset roll relative to the track, + lifts the left wheel"});
+    if (!irregular) return;  // a perfect track: the file as before
+    rail_left_vertical = l.add({"/track/irregularity/left_vertical", "axle", kAxles, "m",
+                                "left rail's vertical deviation from the designed track at the wheelset's chainage, up positive"});
+    rail_right_vertical = l.add({"/track/irregularity/right_vertical", "axle", kAxles, "m",
+                                 "right rail's vertical deviation from the designed track at the wheelset's chainage, up positive"});
+    rail_left_lateral = l.add({"/track/irregularity/left_lateral", "axle", kAxles, "m",
+                               "left rail's lateral deviation from the designed track at the wheelset's chainage, left positive"});
+    rail_right_lateral = l.add({"/track/irregularity/right_lateral", "axle", kAxles, "m",
+                                "right rail's lateral deviation from the designed track at the wheelset's chainage, left positive"});
   }
 };
 
@@ -137,6 +148,7 @@ class SpatialMechanics : public LocomotiveMechanics {
       bodies_.push_back(mobod);
     }
     wagons_mass_ = sc.train.wagons * sc.train.wagon_mass_kg;
+    irregular_ = sc.irregularity != nullptr;
     train_ = SimTK::MobilizedBody::Slider(matter_.Ground(), SimTK::Transform(Vec3(0, 0, d.coupler().point.z)),
                                           SimTK::Body::Rigid(SimTK::MassProperties(std::max(wagons_mass_, 1000.0), Vec3(0),
                                                                                    SimTK::UnitInertia(1.0))),
@@ -153,6 +165,7 @@ class SpatialMechanics : public LocomotiveMechanics {
     settings.locomotive_resistance = TrainResistance::locomotiveShare(sc.train, sc.locomotive_resistance);
     settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
     settings.train_mass_kg = wagons_mass_;
+    settings.irregularity = sc.irregularity;
     force_ = new SpatialForces(d, settings, track_, table_, bodies_, train_, forces_);
     SimTK::Force::Custom force_element(forces_, force_);
 
@@ -229,7 +242,7 @@ class SpatialMechanics : public LocomotiveMechanics {
   }
 
   void declareChannels(ChannelLayout& layout) override {
-    channels_ = std::make_unique<SpatialChannels>(layout, description_, force_->elements());
+    channels_ = std::make_unique<SpatialChannels>(layout, description_, force_->elements(), irregular_);
   }
   void writeAttributes(ResultSink& sink) const override {
     sink.setAttribute("/model", "dimensions", std::string("spatial"));
@@ -265,6 +278,13 @@ class SpatialMechanics : public LocomotiveMechanics {
       row[c.axle_lateral + a] = ws.lateral_displacement_m;
       row[c.axle_yaw + a] = ws.yaw_rad;
       row[c.axle_roll + a] = ws.roll_rad;
+      if (irregular_) {
+        const RailDeviation& rails = force_->railDeviations()[a];
+        row[c.rail_left_vertical + a] = rails.vertical_m[0];
+        row[c.rail_right_vertical + a] = rails.vertical_m[1];
+        row[c.rail_left_lateral + a] = rails.lateral_m[0];
+        row[c.rail_right_lateral + a] = rails.lateral_m[1];
+      }
       for (int side = 0; side < 2; ++side) {
         const int w = 2 * a + side;
         const WheelRailResult& wheel = ws.wheels[side];
@@ -305,6 +325,7 @@ class SpatialMechanics : public LocomotiveMechanics {
   SpatialForces* force_ = nullptr;  // owned by the force subsystem
   SimTK::State state_;
   double wagons_mass_ = 0.0;
+  bool irregular_ = false;  // the rails deviate from the designed track
   mutable std::array<TrackFollower, kBodies> followers_;
   std::unique_ptr<SpatialChannels> channels_;
 };

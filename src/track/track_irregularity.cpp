@@ -227,4 +227,24 @@ RailIrregularity TrackIrregularity::rails(double s) const {
           x.lateral_m - 0.5 * x.gauge_m};
 }
 
+void TrackIrregularity::railsWithSlopes(double s, RailIrregularity& deviation, RailIrregularity& slope) const {
+  const std::size_t i = interval(s);
+  const double h = chainage_[i + 1] - chainage_[i];
+  const double t = (s - chainage_[i]) / h;
+  const double t2 = t * t, t3 = t2 * t;
+  std::array<double, kIrregularityComponentCount> x{}, dx{};
+  for (std::size_t col = 0; col < kIrregularityComponentCount; ++col) {
+    const std::vector<double>& y = columns_[col];
+    const double m0 = nodeSlope(col, i), m1 = nodeSlope(col, i + 1);
+    x[col] = (2 * t3 - 3 * t2 + 1) * y[i] + (t3 - 2 * t2 + t) * h * m0 + (-2 * t3 + 3 * t2) * y[i + 1] + (t3 - t2) * h * m1;
+    dx[col] = ((6 * t2 - 6 * t) * y[i] + (-6 * t2 + 6 * t) * y[i + 1]) / h + (3 * t2 - 4 * t + 1) * m0 + (3 * t2 - 2 * t) * m1;
+  }
+  auto toRails = [](const std::array<double, kIrregularityComponentCount>& c) {
+    const double v = c[0], a = c[1], cross = c[2], g = c[3];
+    return RailIrregularity{v + 0.5 * cross, v - 0.5 * cross, a + 0.5 * g, a - 0.5 * g};
+  };
+  deviation = toRails(x);
+  slope = toRails(dx);
+}
+
 }  // namespace locosim

@@ -74,6 +74,9 @@ class TrackIrregularity {
   double slope(IrregularityComponent c, double s) const;
   IrregularitySample at(double s) const;
   RailIrregularity rails(double s) const;
+  /// The rails' deviations and their slopes d/ds [m/m] at s, from one grid search (the spatial
+  /// contact's once-per-wheelset evaluation). Throws std::out_of_range off the grid.
+  void railsWithSlopes(double s, RailIrregularity& deviation, RailIrregularity& slope) const;
 
   const std::vector<double>& chainage() const { return chainage_; }
   const std::vector<double>& series(IrregularityComponent c) const { return columns_[static_cast<std::size_t>(c)]; }
