@@ -32,6 +32,7 @@ add_executable(locosim_tests
   model/reference_studies_test.cpp
   model/locomotive_model_test.cpp
   model/spatial_model_test.cpp
+  model/track_irregularity_response_test.cpp
   model/curve_load_shift_test.cpp
   model/curve_traction_drive_test.cpp
   model/result_signals_test.cpp

@@ -183,6 +183,9 @@ void readWheelRailContact(const ConfigNode& root, Scenario& sc, double gauge_m, 
 void readTrackIrregularities(const ConfigNode& root, Scenario& sc) {
   const std::string key = "track_irregularities";
   const ConfigNode node = root.child(key);
+  // Faded in from the front axle's chainage at t = 0 over fade_in_m, so the locomotive starts on
+  // the designed track; 0: not faded (the wheelsets start on the deviated rails).
+  const double fade_in = node.number("fade_in_m", 50.0, NumberRule::between(0.0, 1000.0, "m"));
   IrregularitySection section = readIrregularities(node);
   if (!sc.track)  // the default straight track, made here so that its length is known
     sc.track = defaultStraightTrack(sc.grade, sc.track_start_chainage_m + 100.0 +
@@ -190,10 +193,13 @@ void readTrackIrregularities(const ConfigNode& root, Scenario& sc) {
   const double length = sc.track->length();
   const std::vector<double> axles = sc.locomotive->axleX_m();
   const double first = std::max(0.0, sc.track_start_chainage_m + *std::min_element(axles.begin(), axles.end()) - 1.0);
+  const double front = sc.track_start_chainage_m + *std::max_element(axles.begin(), axles.end());
+  auto faded = [&](const TrackIrregularity& irregularity) {
+    return std::make_shared<const TrackIrregularity>(fade_in > 0.0 ? irregularity.fadedIn(front, fade_in) : irregularity);
+  };
   double last = length;
   if (sc.motion == MotionMode::ConstantSpeed)
-    last = std::min(length, sc.track_start_chainage_m + *std::max_element(axles.begin(), axles.end()) +
-                                sc.initial_speed_m_s * sc.simulation.duration_s + 10.0);
+    last = std::min(length, front + sc.initial_speed_m_s * sc.simulation.duration_s + 10.0);
   if (section.measured) {
     const TrackIrregularity& m = *section.measured;
     sc.input_files.push_back({"track irregularity table", section.data_file});
@@ -201,11 +207,11 @@ void readTrackIrregularities(const ConfigNode& root, Scenario& sc) {
       node.fail("file", "covers chainage " + metres(m.startChainage()) + " … " + metres(m.endChainage()) +
                             "; expected it to cover the wheelsets' chainages during the run, " + metres(first) +
                             " … " + metres(last));
-    sc.irregularity = std::make_shared<const TrackIrregularity>(m);
+    sc.irregularity = faded(m);
     return;
   }
   try {
-    sc.irregularity = std::make_shared<const TrackIrregularity>(buildIrregularity(section, last));
+    sc.irregularity = faded(buildIrregularity(section, last));
   } catch (const ConfigError& e) {
     throw ConfigError(node.where() + ": " + key + ": " + e.what());
   }

@@ -177,6 +177,20 @@ TrackIrregularity TrackIrregularity::readCsv(const std::string& path) {
   return fromTable(std::move(chainage), std::move(columns));
 }
 
+TrackIrregularity TrackIrregularity::fadedIn(double from_m, double length_m) const {
+  TrackIrregularity out = *this;
+  for (std::size_t i = 0; i < chainage_.size(); ++i) {
+    const double s = chainage_[i];
+    double w = s >= from_m ? 1.0 : 0.0;
+    if (length_m > 0.0) {
+      const double x = std::clamp((s - from_m) / length_m, 0.0, 1.0);
+      w = x * x * (3.0 - 2.0 * x);
+    }
+    for (auto& column : out.columns_) column[i] *= w;
+  }
+  return out;
+}
+
 std::size_t TrackIrregularity::interval(double s) const {
   if (!(s >= chainage_.front() && s <= chainage_.back()))
     throw std::out_of_range("track irregularity at s = " + num(s) + " m is outside its grid, " + num(chainage_.front()) +

@@ -68,6 +68,12 @@ class TrackIrregularity {
   /// value and what was expected.
   static TrackIrregularity readCsv(const std::string& path);
 
+  /// This irregularity faded in: every grid value times w(s) = 0 before `from_m`, 1 after
+  /// `from_m + length_m`, 3x² − 2x³ of x = (s − from_m)/length_m between (continuous with its
+  /// slope), so a vehicle standing before `from_m` starts on the designed track. length_m ≤ 0:
+  /// a step at from_m.
+  TrackIrregularity fadedIn(double from_m, double length_m) const;
+
   /// Component `c` at chainage s [m] (cubic Hermite). Throws std::out_of_range off the grid.
   double value(IrregularityComponent c, double s) const;
   /// Its derivative d/ds [m/m].
