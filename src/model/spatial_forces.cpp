@@ -1,6 +1,9 @@
 // locosim — force subsystem of the spatial locomotive (see spatial_forces.h).
 #include "model/spatial_forces.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -84,6 +87,7 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
     const WheelsetMotion motion{X[body].p(), X[body].R(), v[body], w[body]};
     WheelsetContactResult& c = contacts_[axle];
     const RailDeviation* rails = nullptr;
+    TrackFrame rail_frame;
     try {
       if (settings_.irregularity) {
         // Once per wheelset: the rails' deviations and slopes at its chainage (Hermite).
@@ -94,9 +98,29 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
         d.vertical_m = {deviation.left_vertical_m, deviation.right_vertical_m};
         d.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};
         d.vertical_slope = {slope.left_vertical_m, slope.right_vertical_m};
-        rails = &d;
+        // The pair of rails as the contact sees it: the designed frame moved by the mean
+        // alignment and vertical profile and rolled by the cross-level about the tangent (so
+        // the rails' heads roll with it, as a designed cant would), the gauge left as each
+        // rail's own lateral displacement (docs/track_irregularities.md, "In the spatial contact").
+        const double e = track_->parameters().contact_spacing_m;
+        const double lateral = 0.5 * (deviation.left_lateral_m + deviation.right_lateral_m);
+        const double vertical = 0.5 * (deviation.left_vertical_m + deviation.right_vertical_m);
+        const double roll = std::asin(std::clamp((deviation.left_vertical_m - deviation.right_vertical_m) / e, -1.0, 1.0));
+        const double roll_slope = (slope.left_vertical_m - slope.right_vertical_m) / (e * std::cos(roll));
+        rail_frame = frame;
+        rail_frame.position = frame.position + frame.rotation * Eigen::Vector3d(0.0, lateral, vertical);
+        rail_frame.rotation = frame.rotation * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        rail_frame.angular_rate_per_m = frame.angular_rate_per_m + roll_slope * frame.tangent();
+        RailDeviation& r = residual_[axle];
+        r.lateral_m = {deviation.left_lateral_m - lateral, deviation.right_lateral_m - lateral};
+        r.vertical_m = {0.0, 0.0};
+        r.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};  // the moved origin's rate and the gauge's
+        r.vertical_slope = {0.5 * (slope.left_vertical_m + slope.right_vertical_m),
+                            0.5 * (slope.left_vertical_m + slope.right_vertical_m)};
+        rails = &r;
       }
-      c = wheelsetRailContact(motion, frame, *table_, contact_settings_[axle], {friction, friction}, rails);
+      c = wheelsetRailContact(motion, rails ? rail_frame : frame, *table_, contact_settings_[axle], {friction, friction},
+                              rails);
     } catch (const std::out_of_range& e) {
       throw SimulationError("at t = " + messageNumber(t) + " s, axle " + std::to_string(axle + 1) + " (chainage " +
                             messageNumber(followers_[axle].chainage_m()) + " m): " + e.what());

@@ -98,6 +98,7 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   mutable std::array<WheelContact, kWheels> wheels_{};
   mutable std::array<WheelsetContactResult, kAxles> contacts_{};
   mutable std::array<RailDeviation, kAxles> rail_deviations_{};
+  mutable std::array<RailDeviation, kAxles> residual_{};  // each rail relative to the moved and rolled pair
   mutable double coupler_force_ = 0.0, locomotive_resistance_ = 0.0, train_resistance_ = 0.0, train_weight_ = 0.0;
 };
 

@@ -237,7 +237,7 @@ IrregularitySample TrackIrregularity::at(double s) const {
 
 RailIrregularity TrackIrregularity::rails(double s) const {
   const IrregularitySample x = at(s);
-  return {x.vertical_m + 0.5 * x.cross_level_m, x.vertical_m - 0.5 * x.cross_level_m, x.lateral_m + 0.5 * x.gauge_m,
+  return {x.vertical_m - 0.5 * x.cross_level_m, x.vertical_m + 0.5 * x.cross_level_m, x.lateral_m + 0.5 * x.gauge_m,
           x.lateral_m - 0.5 * x.gauge_m};
 }
 
@@ -255,7 +255,7 @@ void TrackIrregularity::railsWithSlopes(double s, RailIrregularity& deviation, R
   }
   auto toRails = [](const std::array<double, kIrregularityComponentCount>& c) {
     const double v = c[0], a = c[1], cross = c[2], g = c[3];
-    return RailIrregularity{v + 0.5 * cross, v - 0.5 * cross, a + 0.5 * g, a - 0.5 * g};
+    return RailIrregularity{v - 0.5 * cross, v + 0.5 * cross, a + 0.5 * g, a - 0.5 * g};
   };
   deviation = toRails(x);
   slope = toRails(dx);

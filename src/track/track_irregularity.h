@@ -3,9 +3,10 @@
 // Owns: the four components along the chainage s [m] of the designed track —
 //   vertical    v = (z_L + z_R)/2  mean vertical profile of the two rails [m], z up,
 //   lateral     a = (y_L + y_R)/2  mean lateral alignment [m], y left,
-//   cross_level c = z_L − z_R      left minus right rail height [m],
+//   cross_level c = z_R − z_L      right minus left rail height [m], > 0 right rail high: the sign
+//                                  of a designed cant h (track_frame.h, docs/track.md),
 //   gauge       g                  gauge minus nominal gauge [m], > 0 wide,
-// and the rails derived from them: z_L = v + c/2, z_R = v − c/2, y_L = a + g/2, y_R = a − g/2
+// and the rails derived from them: z_L = v − c/2, z_R = v + c/2, y_L = a + g/2, y_R = a − g/2
 // (a wide gauge moves the left rail to the left and the right rail to the right). Frames as in
 // docs/track.md: x forward along s, y left, z up, in the track-following frame; the deviations
 // are added to the designed rails' positions in that frame.

@@ -242,7 +242,7 @@ TEST(TrackIrregularity, RailsFollowFromTheComponents) {
     const auto c = irr.at(x);
     const auto r = irr.rails(x);
     EXPECT_NEAR(0.5 * (r.left_vertical_m + r.right_vertical_m), c.vertical_m, 1e-15);
-    EXPECT_NEAR(r.left_vertical_m - r.right_vertical_m, c.cross_level_m, 1e-15);
+    EXPECT_NEAR(r.right_vertical_m - r.left_vertical_m, c.cross_level_m, 1e-15);  // as a designed cant: right rail high
     EXPECT_NEAR(0.5 * (r.left_lateral_m + r.right_lateral_m), c.lateral_m, 1e-15);
     EXPECT_NEAR(r.left_lateral_m - r.right_lateral_m, c.gauge_m, 1e-15);  // wide: left rail further left
   }
@@ -285,7 +285,7 @@ TEST_F(IrregularityCsv, ReadsAGoodTable) {
   ASSERT_EQ(t.chainage().size(), 3u);
   EXPECT_DOUBLE_EQ(t.value(C::Vertical, 1.0), 0.002);
   EXPECT_DOUBLE_EQ(t.value(C::Gauge, 1.0), 0.003);
-  EXPECT_DOUBLE_EQ(t.rails(1.0).right_vertical_m, 0.002 + 0.001);
+  EXPECT_DOUBLE_EQ(t.rails(1.0).right_vertical_m, 0.002 - 0.001);  // cross-level −2 mm: the right rail low
 }
 
 TEST_F(IrregularityCsv, ErrorsNameFileLineColumnValueAndExpectation) {
