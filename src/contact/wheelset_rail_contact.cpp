@@ -106,8 +106,9 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     WheelRailResult& wheel = out.wheels[side];
     // This wheel relative to ITS rail: a rail displaced by (Δy, Δz) in the track frame is, for
     // the wheel on it, the nominal rail under a wheelset displaced by (−Δy, −Δz) (a rigid
-    // translation: the wheel's profile and roll are the same). The rail's roll and yaw from the
-    // deviation are neglected (docs/track_irregularities.md, "In the spatial contact"); the rail
+    // translation: the wheel's profile and roll are the same). A common roll of the two rails
+    // (cross-level) is `frame`'s own (model/spatial_forces.cpp rolls it); the rails' yaw and
+    // pitch are neglected (docs/track_irregularities.md, "In the spatial contact"). The rail
     // material is at rest, so the creepages need no rail velocity, but the gap changes at the
     // rate of the deviation along the path of the contact, V·d(Δ)/ds.
     const double y = rails ? wheelset_y - rails->lateral_m[side] : wheelset_y;

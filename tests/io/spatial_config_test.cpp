@@ -201,6 +201,29 @@ TEST(SpatialConfig, SpatialSectionsAreRefusedWithPlanarModels) {
   EXPECT_NE(message.find("single_wheelset"), std::string::npos) << message;
 }
 
+TEST(SpatialConfig, TrackIrregularitiesAreSpatialOnlyAndCoverTheRun) {
+  // Absent: the perfect track.
+  EXPECT_EQ(loadScenario(kTangentSpatial).irregularity, nullptr);
+  // Refused with the planar locomotive.
+  const std::string section = "track_irregularities:\n  psd: fra_class_4\n  seed: 3\n\n";
+  std::string message = errorOf(replaced(absoluteText(kTangentPlanar), "train:", section + "train:"));
+  EXPECT_NE(message.find("track_irregularities: is read only by the spatial model"), std::string::npos) << message;
+  // Spatial, generated: it covers the run (10 s at 40 km/h from the front axle, plus 10 m) and
+  // starts faded: zero ahead of the front axle's start, the spectrum's σ some 50 m beyond.
+  const Scenario sc = loadScenarioText(replaced(absoluteText(kTangentSpatial), "train:", section + "train:"), "irr.yaml");
+  ASSERT_NE(sc.irregularity, nullptr);
+  const double front = 5.0 - kCouplerX_m + kFrontAxleX_m;  // rear coupler at 5 m
+  EXPECT_GE(sc.irregularity->endChainage(), front + 40.0 / 3.6 * 10.0);
+  EXPECT_EQ(sc.irregularity->value(IrregularityComponent::Vertical, front - 1.0), 0.0);
+  // A measured table that ends before the run does: the key named, both ranges given.
+  const std::string csv = (std::filesystem::temp_directory_path() / ("irr_short_" + std::to_string(getpid()) + ".csv")).string();
+  std::ofstream(csv) << "chainage_m,vertical_m,lateral_m,cross_level_m,gauge_m\n0,0,0,0,0\n100,0,0,0,0\n";
+  message = errorOf(replaced(absoluteText(kTangentSpatial), "train:", "track_irregularities:\n  file: " + csv + "\n\ntrain:"));
+  std::filesystem::remove(csv);
+  EXPECT_NE(message.find("track_irregularities.file"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected it to cover the wheelsets' chainages during the run"), std::string::npos) << message;
+}
+
 TEST(SpatialConfig, SpatialNeedsTheWheelRailContactSection) {
   std::string text = absoluteText(kTangentSpatial);
   const auto from = text.find("wheel_rail_contact:"), to = text.find("train:");
