@@ -76,9 +76,11 @@ struct RailDeviation {
   std::array<double, 2> lateral_slope{0, 0}, vertical_slope{0, 0};  ///< d/ds [m/m]
 };
 
-/// `rails`: null for the designed (perfect) track; else each wheel's contact is that of the
-/// wheel relative to its own displaced rail (the rail's roll and yaw from the deviation are
-/// neglected; its rate V·d/ds enters the penetration rate, so the normal damping).
+/// `rails`: null for the designed (perfect) track; else each rail's displacement relative to
+/// `frame` (which may itself be moved and rolled with the rail pair: model/spatial_forces.cpp),
+/// and each wheel's contact is that of the wheel relative to its own rail, a pure translation
+/// (no roll or yaw of one rail alone); its rate V·d/ds enters the penetration rate, so the
+/// normal damping.
 /// Throws SimulationError "wheelset beyond the contact table (|y| = … mm > … mm): flange climb
 /// or derailment" if |y| is beyond the table's half range.
 WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const TrackFrame& frame,
