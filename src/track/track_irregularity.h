@@ -3,9 +3,10 @@
 // Owns: the four components along the chainage s [m] of the designed track —
 //   vertical    v = (z_L + z_R)/2  mean vertical profile of the two rails [m], z up,
 //   lateral     a = (y_L + y_R)/2  mean lateral alignment [m], y left,
-//   cross_level c = z_L − z_R      left minus right rail height [m],
+//   cross_level c = z_R − z_L      right minus left rail height [m], > 0 right rail high: the sign
+//                                  of a designed cant h (track_frame.h, docs/track.md),
 //   gauge       g                  gauge minus nominal gauge [m], > 0 wide,
-// and the rails derived from them: z_L = v + c/2, z_R = v − c/2, y_L = a + g/2, y_R = a − g/2
+// and the rails derived from them: z_L = v − c/2, z_R = v + c/2, y_L = a + g/2, y_R = a − g/2
 // (a wide gauge moves the left rail to the left and the right rail to the right). Frames as in
 // docs/track.md: x forward along s, y left, z up, in the track-following frame; the deviations
 // are added to the designed rails' positions in that frame.
@@ -68,12 +69,21 @@ class TrackIrregularity {
   /// value and what was expected.
   static TrackIrregularity readCsv(const std::string& path);
 
+  /// This irregularity faded in: every grid value times w(s) = 0 before `from_m`, 1 after
+  /// `from_m + length_m`, 3x² − 2x³ of x = (s − from_m)/length_m between (continuous with its
+  /// slope), so a vehicle standing before `from_m` starts on the designed track. length_m ≤ 0:
+  /// a step at from_m.
+  TrackIrregularity fadedIn(double from_m, double length_m) const;
+
   /// Component `c` at chainage s [m] (cubic Hermite). Throws std::out_of_range off the grid.
   double value(IrregularityComponent c, double s) const;
   /// Its derivative d/ds [m/m].
   double slope(IrregularityComponent c, double s) const;
   IrregularitySample at(double s) const;
   RailIrregularity rails(double s) const;
+  /// The rails' deviations and their slopes d/ds [m/m] at s, from one grid search (the spatial
+  /// contact's once-per-wheelset evaluation). Throws std::out_of_range off the grid.
+  void railsWithSlopes(double s, RailIrregularity& deviation, RailIrregularity& slope) const;
 
   const std::vector<double>& chainage() const { return chainage_; }
   const std::vector<double>& series(IrregularityComponent c) const { return columns_[static_cast<std::size_t>(c)]; }
