@@ -16,6 +16,8 @@ add_library(locosim_lib STATIC
   control/pi_slip_controller.cpp
   control/reference_axle_detector.cpp
   control/traction_controller.cpp
+  control/axle_slip_detector.cpp
+  control/traction_supervisor.cpp
   core/provenance.cpp
   core/scenario_runner.cpp
   io/channel_layout.cpp

@@ -19,6 +19,8 @@ add_executable(locosim_tests
   control/pi_slip_controller_test.cpp
   control/creep_target_test.cpp
   control/traction_controller_test.cpp
+  control/traction_supervisor_test.cpp
+  model/supervisor_model_test.cpp
   core/heun_test.cpp
   core/provenance_test.cpp
   core/simbody_ndebug_test.cpp

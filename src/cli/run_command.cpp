@@ -82,6 +82,7 @@ int runCommand(const RunOptions& options) {
     monitor.cancel = &stop;
     const RunSummary summary = runScenario(scenario, writer, monitor);
     bar.finish();
+    for (const std::string& line : summary.statistics.report) std::printf("%s\n", line.c_str());
     std::printf("%s: simulated %.3f s (%lld steps) in %.3f s wall time, real-time factor %.0f -> %s\n",
                 scenario.name.c_str(), summary.statistics.simulated_time_s, summary.statistics.steps,
                 summary.wall_time_s, summary.realTimeFactor(), output.c_str());

@@ -24,7 +24,8 @@ GroupSlipControl::GroupSlipControl(std::vector<std::vector<int>> groups, const P
 void GroupSlipControl::update(const ControlInputs& in, ControlOutputs& out) {
   std::array<double, kLocomotiveAxles> creep{};
   for (int a = 0; a < kLocomotiveAxles; ++a)
-    creep[a] = estimateCreep(in.wheel_speed_m_s[a], in.ground_speed_m_s, in.speed_floor_m_s);
+    creep[a] = in.use_slip_signal ? in.slip_signal[a]
+                                  : estimateCreep(in.wheel_speed_m_s[a], in.ground_speed_m_s, in.speed_floor_m_s);
   out.reference_axle.resize(groups_.size());
   for (std::size_t c = 0; c < groups_.size(); ++c) {
     const std::vector<int>& axles = groups_[c];

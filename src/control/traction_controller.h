@@ -27,6 +27,10 @@ struct ControlInputs {
   std::array<double, kLocomotiveAxles> creep_target{};     ///< s_opt under each axle
   double reference_torque_Nm = 0.0;                         ///< T_ref per axle before control
   double speed_floor_m_s = 0.5;                             ///< creep estimate guard
+  /// With use_slip_signal the controllers regulate slip_signal[a] in place of the creep
+  /// estimated from ground and wheel speed (the supervisor's starting and safety strategies).
+  bool use_slip_signal = false;
+  std::array<double, kLocomotiveAxles> slip_signal{};
 };
 
 struct ControlOutputs {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "io/result_sink.h"
 
@@ -21,6 +22,8 @@ struct RunMonitor {
 struct RunStatistics {
   double simulated_time_s = 0.0;
   long long steps = 0;
+  /// Lines the run reports at its end (e.g. the supervisor's strategy switches); may be empty.
+  std::vector<std::string> report;
 };
 
 class Model {

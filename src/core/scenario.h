@@ -19,6 +19,7 @@
 #include "control/creep_target.h"
 #include "control/pi_slip_controller.h"
 #include "control/reference_axle_detector.h"
+#include "control/traction_supervisor.h"
 #include "model/locomotive_description.h"
 #include "powertrain/drive_table.h"
 #include "powertrain/notch_schedule.h"
@@ -57,6 +58,8 @@ struct ControlSettings {
   std::string configuration = "axle";  ///< locomotive | bogie | axle (full model)
   ReferenceAxleDetector reference_axle;  ///< detection block of locomotive and bogie control
   bool redistribute_torque = false;      ///< share slipping groups' reductions among the others
+  /// The strategy supervisor (`control.supervisor`, full model only); off by default.
+  SupervisorSettings supervisor;
 };
 
 /// How the full locomotive is modelled: in the vertical x–z plane, or in 3-D on a designed track.
@@ -116,8 +119,8 @@ struct Scenario {
   DriveSettings drive;
   NotchSchedule notch;
   ControlSettings control;
-  /// The sensors between the plant and the controllers (docs/sensors.md); ideal by default.
-  /// Not yet read from the config nor used by the models: the controllers see the true values.
+  /// The sensors between the plant and the controllers (docs/sensors.md); ideal by default
+  /// (the `sensors:` section, full model only).
   SensorSettings sensors;
   /// What the result file holds (the `output:` section).
   OutputSettings output;

@@ -14,6 +14,7 @@
 #include "io/drive_config.h"
 #include "io/spatial_config.h"
 #include "powertrain/drive_table.h"
+#include "sensors/sensor_config.h"
 
 namespace locosim {
 namespace {
@@ -252,6 +253,26 @@ void readFriction(const ConfigNode& node, Scenario& sc) {
                                           segments);
 }
 
+/// `control.supervisor` (docs/control.md, "Strategy supervisor"); absent: off.
+void readSupervisor(const ConfigNode& node, Scenario& sc) {
+  SupervisorSettings& s = sc.control.supervisor;
+  s.enabled = node.boolean("enabled");
+  if (s.enabled && !sc.locomotive)
+    node.fail("enabled", "needs model: locomotive; the single-wheelset model has no strategy supervisor");
+  s.starting_speed_m_s = kmhToMps(node.number("starting_speed_kmh", 5.0, NumberRule::above(0.0, 100.0, "km/h")));
+  s.hysteresis_m_s = kmhToMps(node.number("hysteresis_kmh", 1.0, NumberRule::between(0.0, 50.0, "km/h")));
+  if (!(s.hysteresis_m_s < s.starting_speed_m_s))
+    node.fail("hysteresis_kmh", "must be below starting_speed_kmh = " + ConfigNode::numberText(3.6 * s.starting_speed_m_s));
+  s.radar_disagreement_m_s = kmhToMps(node.number("radar_disagreement_kmh", 3.0, NumberRule::above(0.0, 100.0, "km/h")));
+  s.disagreement_time_s = node.number("disagreement_time_s", 0.5, NumberRule::between(0.0, 100.0, "s"));
+  s.dropout_time_s = node.number("dropout_time_s", 0.1, NumberRule::between(0.0, 100.0, "s"));
+  s.hold_s = node.number("hold_s", 2.0, NumberRule::between(0.0, 1000.0, "s"));
+  s.acceleration_margin = node.number("acceleration_margin", 0.2, NumberRule::between(0.0, 10.0, "1, fraction of a_max"));
+  s.acceleration_threshold_m_s2 =
+      node.number("acceleration_threshold_m_s2", 2.0, NumberRule::between(0.0, 100.0, "m/s^2"));
+  s.acceleration_window_s = node.number("acceleration_window_s", 0.2, NumberRule::above(0.0, 10.0, "s"));
+}
+
 void readControl(const ConfigNode& node, Scenario& sc) {
   ControlSettings& c = sc.control;
   c.enabled = node.boolean("enabled");
@@ -261,6 +282,7 @@ void readControl(const ConfigNode& node, Scenario& sc) {
   if (!sc.locomotive && c.configuration != "axle")
     node.fail("configuration", "needs model: locomotive; the single-wheelset model has one axle (use axle)");
   c.redistribute_torque = node.boolean("redistribute_torque", false);
+  if (node.has("supervisor")) readSupervisor(node.child("supervisor"), sc);
   const std::string reference = node.text("reference_axle", "fastest");
   try {
     c.reference_axle = ReferenceAxleDetector::parse(reference);
@@ -336,6 +358,11 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   if (!sc.locomotive || root.has("contact")) readContact(root.child("contact"), sc);
   readFriction(root.child("friction"), sc);
   readControl(root.child("control"), sc);
+  if (root.has("sensors")) {
+    if (!sc.locomotive)
+      root.fail("sensors", "needs model: locomotive; the single-wheelset model's controller sees the true speeds");
+    sc.sensors = readSensorSettings(root);
+  }
   if (sc.locomotive) {  // the drive's inverters or generator follow the control configuration's groups
     const std::string refusal = tractionDriveRefusal(sc.drive.name, tractionControlGroups(sc.control.configuration),
                                                      LocomotiveDescription::kAxles);

@@ -6,12 +6,16 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "contact/adhesion_limit.h"
 #include "control/slip_estimator.h"
 #include "control/traction_controller.h"
+#include "control/traction_supervisor.h"
 #include "core/creep_step_guard.h"
 #include "core/errors.h"
 #include "core/trapezoid_integral.h"
@@ -19,6 +23,7 @@
 #include "model/locomotive_mechanics.h"
 #include "model/traction_channels.h"
 #include "powertrain/drive_table.h"
+#include "sensors/sensor_suite.h"
 
 namespace locosim {
 namespace {
@@ -30,6 +35,7 @@ constexpr int kWheels = LocomotiveMechanics::kWheels;
 /// The channels every full-model variant has beyond the common ones.
 struct LocomotiveChannels {
   int coupler, substeps, reference_axle, redistribution;
+  int radar_speed, radar_valid, axle_speed, strategy, control_ground_speed;
 
   LocomotiveChannels(ChannelLayout& l, const std::vector<std::vector<int>>& groups) {
     const int controllers = static_cast<int>(groups.size());
@@ -39,6 +45,18 @@ struct LocomotiveChannels {
     reference_axle = l.add({"/control/reference_axle", "controller", controllers, "1",
                             "axle (1…6) each controller regulates, chosen by the detection block; 0 = group mean",
                             ChannelType::Int32});
+    strategy = l.add(ChannelSpec("/control/strategy", "1",
+                                 "strategy of the supervisor: 0 starting, 1 creep (radar), 2 safety (wheel-based); "
+                                 "1 throughout without control.supervisor",
+                                 ChannelType::Int32)
+                         .flags({"starting", "creep", "safety"}));
+    control_ground_speed = l.add({"/control/ground_speed", "m/s",
+                                  "ground speed the slip controllers use: the radar's in creep mode, the wheel-based "
+                                  "estimate in starting and safety mode"});
+    radar_speed = l.add({"/sensors/radar_speed", "m/s", "ground speed measured by the radar (its last valid one while invalid)"});
+    radar_valid = l.add(ChannelSpec("/sensors/radar_valid", "1", "1 while the radar reports a valid speed", ChannelType::UInt8)
+                            .flags({"invalid", "valid"}));
+    axle_speed = l.add({"/sensors/axle_speed", "axle", kAxles, "rad/s", "angular speed of each axle measured by its wheel-speed sensor"});
     coupler = l.add({"/coupler/force", "N", "coupler force to the trailing train, tension positive"});
     substeps = l.add({"/numerics/substeps", "1", "integration sub-steps of the step starting at this row (low-speed guard)",
                       ChannelType::Int32});
@@ -69,6 +87,19 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       sc.control.redistribute_torque);
   ControlOutputs control_out;
   control_out.reference_axle.assign(control->controllers(), 0);
+  // ---- sensors between the plant and the controllers, and the strategy supervisor ------------
+  std::optional<SensorSuite> sensors;
+  try {
+    sensors.emplace(sc.sensors, sim.controlPeriod_s(), kAxles);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(sc.source_file + ": sensors: " + e.what());
+  }
+  std::optional<TractionSupervisor> supervisor;
+  if (sc.control.supervisor.enabled) supervisor.emplace(sc.control.supervisor, sim.controlPeriod_s());
+  const double train_mass_kg = d.totalMass_kg() + sc.train.wagons * sc.train.wagon_mass_kg;
+  std::vector<double> true_omega(kAxles, 0.0);
+  const SensedSpeeds* sensed = nullptr;
+  double control_ground_speed = 0.0;
 
   // ---- output channels ------------------------------------------------------------------
   ChannelLayout layout;
@@ -204,6 +235,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     row[ch.rail_energy] = rail_energy.value();
     row[ch.acceleration] = mechanics->carbodyAcceleration_m_s2(udot0);
     row[lc.coupler] = mechanics->couplerForce_N();
+    row[lc.strategy] = static_cast<double>(supervisor ? static_cast<int>(supervisor->strategy()) : 1);
+    row[lc.control_ground_speed] = control_ground_speed;
+    row[lc.radar_speed] = sensed->ground_speed_m_s;
+    row[lc.radar_valid] = sensed->ground_speed_valid ? 1.0 : 0.0;
+    for (int a = 0; a < kAxles; ++a) row[lc.axle_speed + a] = sensed->wheel_speed_rad_s[a];
     for (int c = 0; c < control->controllers(); ++c) row[lc.reference_axle + c] = control_out.reference_axle[c];
     for (int a = 0; a < kAxles; ++a) row[lc.redistribution + a] = redistribution[a];
     drive->writeChannels(row.data());
@@ -256,18 +292,37 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     u0 = state.getU();
     evaluate(t, q0, u0, qdot0, udot0);
     if (n % sim.control_every_steps == 0 || n == steps) {
-      const double V = carbodySpeed();  // ground speed from the radar, taken as exact
+      const double V_true = carbodySpeed();  // the plant's: the power characteristic follows the motors
       notch = sc.notch.notchAt(t);
-      effort_demand = plant.demandedEffort(notch, V);
-      power_limited = sc.power_plant.curve.powerLimited(notch, V);
+      effort_demand = plant.demandedEffort(notch, V_true);
+      power_limited = sc.power_plant.curve.powerLimited(notch, V_true);
+      // The controllers see the sensors: the radar's ground speed (the last valid one while it
+      // is invalid) and the measured axle speeds times the nominal wheel radius.
+      for (int a = 0; a < kAxles; ++a) true_omega[a] = axleSpin(a);
+      sensed = &sensors->sample(t, V_true, true_omega);
       ControlInputs in;
-      in.ground_speed_m_s = V;
+      in.ground_speed_m_s = sensed->ground_speed_m_s;
       in.reference_torque_Nm = plant.referenceTorque();
       in.speed_floor_m_s = sim.creep_speed_floor_m_s;
+      for (int a = 0; a < kAxles; ++a) in.wheel_speed_m_s[a] = sensed->wheel_speed_rad_s[a] * r;
+      if (supervisor) {
+        SupervisorInputs s;
+        s.time_s = t;
+        s.radar_speed_m_s = sensed->ground_speed_m_s;
+        s.radar_valid = sensed->ground_speed_valid;
+        s.axle_speed_m_s = in.wheel_speed_m_s;
+        s.achievable_acceleration_m_s2 = kAxles * plant.referenceTorque() / r / train_mass_kg;
+        s.creep_target_max = *std::max_element(creep_target.begin(), creep_target.end());
+        s.speed_floor_m_s = sim.creep_speed_floor_m_s;
+        const SupervisorDecision& decision = supervisor->update(s);
+        in.ground_speed_m_s = decision.ground_speed_m_s;
+        in.use_slip_signal = decision.use_slip_signal;
+        in.slip_signal = decision.slip_signal;
+      }
+      control_ground_speed = in.ground_speed_m_s;
       for (int a = 0; a < kAxles; ++a) {
-        creep_target[a] = targets[a].at(V, mechanics->wheels()[2 * a].condition);
+        creep_target[a] = targets[a].at(in.ground_speed_m_s, mechanics->wheels()[2 * a].condition);
         in.creep_target[a] = creep_target[a];
-        in.wheel_speed_m_s[a] = axleSpin(a) * r;
       }
       if (sc.control.enabled) control->update(in, control_out);
       for (int a = 0; a < kAxles; ++a) {
@@ -304,7 +359,31 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     }
   }
   if (monitor.progress) monitor.progress(1.0);
-  return RunStatistics{steps * h, steps};
+  RunStatistics statistics{steps * h, steps, {}};
+  sink.setAttribute("/control", "strategy_codes", "0 starting, 1 creep, 2 safety");
+  if (supervisor) {
+    // The switches: numeric attributes (time, from, to) and one text line per switch.
+    std::vector<double> when, from, to;
+    std::string lines;
+    for (const StrategySwitch& s : supervisor->switches()) {
+      when.push_back(s.time_s);
+      from.push_back(static_cast<int>(s.from));
+      to.push_back(static_cast<int>(s.to));
+      char head[96];
+      std::snprintf(head, sizeof head, "t = %.3f s: %s -> %s: ", s.time_s, strategyName(s.from), strategyName(s.to));
+      lines += (lines.empty() ? "" : "\n") + std::string(head) + s.reason;
+      statistics.report.push_back("strategy switch " + std::string(head) + s.reason);
+    }
+    if (supervisor->switches().empty()) statistics.report.push_back("strategy switches: none");
+    sink.setAttribute("/control", "strategy_switches", lines.empty() ? std::string("none") : lines);
+    sink.setAttribute("/control", "strategy_switch_count", {static_cast<double>(when.size())}, "1");
+    if (!when.empty()) {
+      sink.setAttribute("/control", "strategy_switch_time", when, "s");
+      sink.setAttribute("/control", "strategy_switch_from", from, "1");
+      sink.setAttribute("/control", "strategy_switch_to", to, "1");
+    }
+  }
+  return statistics;
 }
 
 }  // namespace locosim
