@@ -1,6 +1,6 @@
 # Scenario (a) of the strategy supervisor (docs/control.md): a start from standstill with the
 # full Co-Co model, 30 wagons, wet rail, notch idle -> 8 over 2 s as in case2_locomotive.yaml;
-# realistic sensors, the radar dropping out at 30 s. The supervisor starts in the starting
+# the realistic radar, dropping out at 30 s. The supervisor starts in the starting
 # strategy (slip from the axle speeds and accelerations), hands over to radar-based creep control
 # at about 5 km/h, and to the safety strategy (ground speed from the axles) after the drop-out.
 # scripts/strategy_report.py reads the result.
@@ -71,7 +71,7 @@ control:
     disagreement_time_s: 0.5   # disagreeing this long: safety [s]
     dropout_time_s: 0.1        # invalid this long (above 6 km/h): safety [s]
     hold_s: 2.0                # valid and agreeing this long: back to creep control [s]
-    acceleration_margin: 0.2   # a_lim = 1.2 x available effort / train mass [-]
+    acceleration_margin: 0.05  # a_lim = 1.05 x (motor torques / r - resistance) / train mass [-]
     acceleration_threshold_m_s2: 2.0  # an axle accelerating this much faster than the slowest is slipping [m/s^2]
     acceleration_window_s: 0.2 # window of the axle accelerations [s]
   creep_target:
@@ -82,9 +82,11 @@ control:
     grid_step: 0.01            # candidate creeps 0, 0.01, … [-]
     grid_max: 1.0              # … up to 1 [-]
 
-# The realistic radar of configs/sensors/realistic.yaml, dropping out at 30 s; the wheel-speed
-# sensors count 600 pulses per axle revolution above 20 rad/s (39 km/h) and time the pulses on a
-# 1 MHz clock below, where a 20 ms count has too few pulses for the starting strategy.
+# The realistic radar of configs/sensors/realistic.yaml (0.02 m/s + 0.5 % noise, 0.15 s delay,
+# a new value every 50 ms, 2 Hz resolution, invalid below 5 km/h), dropping out at 30 s. The
+# wheel-speed sensors are ideal: with realistic.yaml's 600 pulses counted over 20 ms (steps of
+# 0.28 m/s at the rim) the slowest axle reads 0 below about 1 km/h and the starting strategy
+# holds the train at standstill (docs/control.md, "Strategy supervisor").
 sensors:
   radar:
     mounting_angle_deg: 45
@@ -96,9 +98,3 @@ sensors:
     frequency_resolution_Hz: 2
     min_valid_speed_kmh: 5
     failure: {mode: dropout, at_s: 30.0}
-  wheel_speed:
-    pulses_per_revolution: 600
-    mode: automatic
-    gate_time_s: 0.02
-    period_mode_below_rad_s: 20
-    clock_frequency_Hz: 1000000

@@ -40,7 +40,7 @@ struct SupervisorSettings {
   double disagreement_time_s = 0.5;             ///< disagreeing this long → safety [s]
   double dropout_time_s = 0.1;                  ///< invalid this long → safety (or starting) [s]
   double hold_s = 2.0;                          ///< valid and agreeing this long → back to creep [s]
-  double acceleration_margin = 0.2;             ///< a_lim = (1 + margin)·a_max [-]
+  double acceleration_margin = 0.05;            ///< a_lim = (1 + margin)·a_max [-]
   double acceleration_threshold_m_s2 = 2.0;     ///< Δa over the slowest axle [m/s²]
   double acceleration_window_s = 0.2;           ///< W of the axle accelerations [s]
 };
@@ -50,7 +50,8 @@ struct SupervisorInputs {
   double radar_speed_m_s = 0.0;   ///< the radar's reading (its last valid one if invalid) [m/s]
   bool radar_valid = true;
   std::array<double, AxleSlipDetector::kAxles> axle_speed_m_s{};  ///< measured ω × nominal r [m/s]
-  double achievable_acceleration_m_s2 = 0.0;  ///< a_max: available tractive effort / train mass [m/s²]
+  /// a_max: (the motors' torques at the rail − the train's resistance) / train mass [m/s²]
+  double achievable_acceleration_m_s2 = 0.0;
   double creep_target_max = 0.0;              ///< the largest creep target of the axles [-]
   double speed_floor_m_s = 0.5;               ///< creep guard near standstill [m/s]
 };

@@ -1,6 +1,7 @@
 // locosim — the ground speed estimated from the axle speeds alone (starting and safety strategies).
-// Owns: V̂_k = min(V̂_{k−1} + a_lim·T, min_i v_i), v_i = ω_i·r of axle i (measured ω, nominal r),
-// V̂_0 = min_i v_i. Under traction every wheel turns at least as fast as the ground moves
+// Owns: V̂_k = max(0, min(V̂_{k−1} + a_lim·T, min_i v_i)), v_i = ω_i·r of axle i (measured ω,
+// nominal r), V̂_0 = max(0, min_i v_i): traction is forward, so a wheel read turning backwards
+// (a rolling-back axle at standstill, a sensor's count of −1) does not take the estimate below 0. Under traction every wheel turns at least as fast as the ground moves
 // (creep ≥ 0), so the slowest axle is an upper bound of the true speed V; the rise limited to
 // the achievable acceleration a_lim ≥ dV/dt keeps the estimate from following axles that all
 // slip together. By induction V ≤ V̂ ≤ V·(1 + s_slowest) while the train accelerates by at
@@ -23,11 +24,12 @@ class WheelBasedSpeedEstimator {
     double slowest = axle_speed_m_s[0];
     for (double v : axle_speed_m_s) slowest = v < slowest ? v : slowest;
     if (!started_) {
-      estimate_m_s_ = slowest;
+      estimate_m_s_ = slowest > 0.0 ? slowest : 0.0;
       started_ = true;
     } else {
       const double limited = estimate_m_s_ + acceleration_limit_m_s2 * sample_period_s_;
       estimate_m_s_ = slowest < limited ? slowest : limited;
+      if (estimate_m_s_ < 0.0) estimate_m_s_ = 0.0;
     }
     return estimate_m_s_;
   }

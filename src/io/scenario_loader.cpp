@@ -267,7 +267,7 @@ void readSupervisor(const ConfigNode& node, Scenario& sc) {
   s.disagreement_time_s = node.number("disagreement_time_s", 0.5, NumberRule::between(0.0, 100.0, "s"));
   s.dropout_time_s = node.number("dropout_time_s", 0.1, NumberRule::between(0.0, 100.0, "s"));
   s.hold_s = node.number("hold_s", 2.0, NumberRule::between(0.0, 1000.0, "s"));
-  s.acceleration_margin = node.number("acceleration_margin", 0.2, NumberRule::between(0.0, 10.0, "1, fraction of a_max"));
+  s.acceleration_margin = node.number("acceleration_margin", 0.05, NumberRule::between(0.0, 10.0, "1, fraction of a_max"));
   s.acceleration_threshold_m_s2 =
       node.number("acceleration_threshold_m_s2", 2.0, NumberRule::between(0.0, 100.0, "m/s^2"));
   s.acceleration_window_s = node.number("acceleration_window_s", 0.2, NumberRule::above(0.0, 10.0, "s"));

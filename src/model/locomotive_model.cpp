@@ -311,7 +311,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
         s.radar_speed_m_s = sensed->ground_speed_m_s;
         s.radar_valid = sensed->ground_speed_valid;
         s.axle_speed_m_s = in.wheel_speed_m_s;
-        s.achievable_acceleration_m_s2 = kAxles * plant.referenceTorque() / r / train_mass_kg;
+        // The train's achievable acceleration: the motors' torques at the rail less the train's
+        // resistance (the controller knows its consist), over the train's mass.
+        double effort = 0.0;
+        for (int a = 0; a < kAxles; ++a) effort += torque_start[a] / r;
+        s.achievable_acceleration_m_s2 = (effort - mechanics->resistance_N()) / train_mass_kg;
         s.creep_target_max = *std::max_element(creep_target.begin(), creep_target.end());
         s.speed_floor_m_s = sim.creep_speed_floor_m_s;
         const SupervisorDecision& decision = supervisor->update(s);

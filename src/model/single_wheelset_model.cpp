@@ -199,7 +199,7 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   checkContact(t_end);
   record(t_end, x);
   if (monitor.progress) monitor.progress(1.0);
-  return RunStatistics{t_end, steps};
+  return RunStatistics{t_end, steps, {}};
 }
 
 }  // namespace locosim

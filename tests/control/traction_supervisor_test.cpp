@@ -46,7 +46,9 @@ TEST(TractionSupervisor, StartsInStartingAndSwitchesToCreepAtTheStartingSpeedWit
     const double V = t <= t_top ? a * t : v_top - a * (t - t_top);
     const bool radar_valid = V >= 5.0 / 3.6;  // a radar valid from 5 km/h on
     s.update(inputs(t, V, radar_valid, allAxles(V)));
-    if (k == 0) EXPECT_EQ(s.strategy(), ControlStrategy::Starting);
+    if (k == 0) {
+      EXPECT_EQ(s.strategy(), ControlStrategy::Starting);
+    }
   }
   ASSERT_EQ(s.switches().size(), 2u);
   const double t_up = (5.0 / 3.6) / a;
@@ -65,9 +67,10 @@ TEST(TractionSupervisor, StartsInStartingAndSwitchesToCreepAtTheStartingSpeedWit
 
 TEST(TractionSupervisor, HysteresisKeepsCreepModeBetweenTheThresholdsWithAValidRadar) {
   TractionSupervisor s(SupervisorSettings{}, kT);
-  // Up to 6 km/h, then down to 4.2 km/h and hold: the radar valid throughout.
+  // Up to 6 km/h at 0.5 m/s² (within a_lim = 1.05·0.6 m/s²), then down to 4.2 km/h and hold: the
+  // radar valid throughout.
   double t = 0.0;
-  for (; t < 6.0 / 3.6 / 0.5; t += kT) s.update(inputs(t, 0.5 * t, true, allAxles(0.5 * t)));
+  for (; t < 6.0 / 3.6 / 0.5; t += kT) s.update(inputs(t, 0.5 * t, true, allAxles(0.5 * t), 0.6));
   ASSERT_EQ(s.strategy(), ControlStrategy::Creep);
   for (double V = 6.0 / 3.6; V > 4.2 / 3.6; V -= 0.5 * kT, t += kT) s.update(inputs(t, V, true, allAxles(V)));
   for (int k = 0; k < 1000; ++k, t += kT) s.update(inputs(t, 4.2 / 3.6, true, allAxles(4.2 / 3.6)));
@@ -155,7 +158,7 @@ double firstReductionOfASlippingAxle(const SupervisorSettings& settings, double 
 
 TEST(TractionSupervisor, StartingStrategyReducesTheTorqueOfAnAxleAcceleratingBeyondTheAchievableAcceleration) {
   // From standstill: five axles follow a train accelerating at 0.1 m/s²; axle 3 runs away at
-  // 1 m/s², beyond a_lim = 1.2·0.15 m/s² (below the acceleration term's threshold, so it is the
+  // 1 m/s², beyond a_lim = 1.05·0.15 m/s² (below the acceleration term's threshold, so it is the
   // speed term that catches it).
   TractionSupervisor s(SupervisorSettings{}, kT);
   const auto control = makeTractionController("axle", PiGains{3.0e6, 0.0}, kT, ReferenceAxleDetector());

@@ -65,7 +65,9 @@ TEST(SupervisorModel, RadarDropOutSwitchesToSafetyAndTheWheelBasedSpeedBoundsThe
   for (std::size_t i = 0; i < t.size(); ++i) {
     EXPECT_EQ(valid[i], t[i] < 3.0 - 1e-9 ? 1.0 : 0.0) << t[i];
     if (std::isnan(t_safety) && strategy[i] == 2.0) t_safety = t[i];
-    if (t[i] < 3.0 - 1e-9) EXPECT_EQ(strategy[i], 1.0) << t[i];
+    if (t[i] < 3.0 - 1e-9) {
+      EXPECT_EQ(strategy[i], 1.0) << t[i];
+    }
     if (strategy[i] == 2.0) {
       double slowest = 1e9;
       for (int a = 0; a < 6; ++a) slowest = std::min(slowest, r.series("/axles/wheel_speed", a)[i]);

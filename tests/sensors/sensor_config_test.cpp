@@ -143,17 +143,23 @@ TEST(SensorConfig, BadInputNamesFileLineKeyValueAndExpectation) {
   EXPECT_NE(e.find("sonar"), std::string::npos) << e;
 }
 
-TEST(SensorConfig, ScenarioFilesRefuseTheSectionUntilItIsWired) {
-  // Not silently ideal: a scenario that asks for sensors fails to load, naming the section.
-  const std::string config = test::readFile(std::string(LOCOSIM_SOURCE_DIR) + "/configs/case1_constant_speed.yaml");
-  EXPECT_NO_THROW(loadScenarioText(config, "case1.yaml"));
+TEST(SensorConfig, FullModelScenariosReadTheSectionTheSingleWheelsetRefusesIt) {
+  const std::string configs = std::string(LOCOSIM_SOURCE_DIR) + "/configs/";
+  const std::string full = test::readFile(configs + "case2_locomotive.yaml");
+  EXPECT_TRUE(loadScenarioText(full, configs + "case2_locomotive.yaml").sensors.ideal());
+  const Scenario with = loadScenarioText(full + "\nsensors:\n  radar: {noise_std_m_s: 0.1}\n", configs + "case2_locomotive.yaml");
+  ASSERT_TRUE(with.sensors.radar.has_value());
+  EXPECT_EQ(with.sensors.radar->noise_std_m_s, 0.1);
+  EXPECT_FALSE(with.sensors.wheel_speed.has_value());
+  // Not silently ideal: the single-wheelset model's controller has no sensors, and says so.
+  const std::string config = test::readFile(configs + "case1_constant_speed.yaml");
   try {
     loadScenarioText(config + "\nsensors:\n  radar: {noise_std_m_s: 0.1}\n", "case1.yaml");
-    ADD_FAILURE() << "a scenario with sensors: loaded";
+    ADD_FAILURE() << "a single-wheelset scenario with sensors: loaded";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("sensors"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("model: locomotive"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(loadScenarioText(config, "case1.yaml").sensors.ideal());
 }
 
 }  // namespace
