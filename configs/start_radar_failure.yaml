@@ -46,6 +46,12 @@ power_plant:
   induction_drive:                     # read and checked always; used with drive: ac_induction
     file: ../models/ac_induction_drive.yaml   # motor, gear and inverter data
     frequency_reference: mean          # rotor speed a group inverter follows: mean | fastest | slowest
+  dc_drive:                            # read and checked always; used with drive: dc_series_parallel
+    saturated_flux_constant_Nm_per_A: 53.6   # k_sat at the axle: 600 kN starting at 1300 A
+    knee_current_A: 400                      # magnetisation knee
+    resistance_ohm: 0.05                     # armature + field
+    max_voltage_V: 1300                      # 2900 kW at 70 km/h needs 1070 V
+    excitation_lag_s: 0.3                    # generator field time constant
   speed_limit_kmh: 70.0        # speed governor: effort falls to zero over the band below this [km/h]
   speed_limit_band_kmh: 1.0    # [km/h]
   notch_schedule:
