@@ -68,6 +68,8 @@ add_test(NAME scripts.plot_results
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_results_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_axle_loads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_axle_loads_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts.strategy_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/strategy_report_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_adhesion_study
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_adhesion_study_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_track
