@@ -1,7 +1,7 @@
 # Sensors of a realistic heavy-haul locomotive (docs/sensors.md): a K-band ground-speed radar
 # with 0.15 s processing delay at 20 Hz, and 600 pulses per axle revolution (a pulse generator
-# on the motor shaft) counted over a 20 ms gate. For locosim_sensor_error; the scenario loader
-# does not read sensors: yet.
+# on the motor shaft) counted over a 20 ms gate. For locosim_sensor_error, and to copy into a
+# full-model scenario's sensors: section (configs/start_radar_failure.yaml uses its radar).
 sensors:
   radar:
     mounting_angle_deg: 45
