@@ -1,6 +1,6 @@
 # Scenario (a) of the strategy supervisor (docs/control.md): a start from standstill with the
 # full Co-Co model, 30 wagons, wet rail, notch idle -> 8 over 2 s as in case2_locomotive.yaml;
-# the realistic radar, dropping out at 30 s. The supervisor starts in the starting
+# realistic sensors, the radar dropping out at 30 s. The supervisor starts in the starting
 # strategy (slip from the axle speeds and accelerations), hands over to radar-based creep control
 # at about 5 km/h, and to the safety strategy (ground speed from the axles) after the drop-out.
 # scripts/strategy_report.py reads the result.
@@ -80,6 +80,7 @@ control:
     acceleration_margin: 0.05  # a_lim = 1.05 x (motor torques / r - resistance) / train mass [-]
     acceleration_threshold_m_s2: 2.0  # an axle accelerating this much faster than the slowest is slipping [m/s^2]
     acceleration_window_s: 0.2 # window of the axle accelerations [s]
+    slip_speed_floor_kmh: 5.0  # slip signal over max(V_wheels, 5 km/h): a gentler slip control at standstill [km/h]
   creep_target:
     type: speed_dependent_optimum
     low_speed_value: 0.1       # s_opt up to the speed below [-]
@@ -90,9 +91,9 @@ control:
 
 # The realistic radar of configs/sensors/realistic.yaml (0.02 m/s + 0.5 % noise, 0.15 s delay,
 # a new value every 50 ms, 2 Hz resolution, invalid below 5 km/h), dropping out at 30 s. The
-# wheel-speed sensors are ideal: with realistic.yaml's 600 pulses counted over 20 ms (steps of
-# 0.28 m/s at the rim) the slowest axle reads 0 below about 1 km/h and the starting strategy
-# holds the train at standstill (docs/control.md, "Strategy supervisor").
+# wheel-speed sensors have realistic.yaml's 600 pulses per axle revolution, counted over 20 ms
+# above 20 rad/s (39 km/h) and timed on a 1 MHz clock below, where a 20 ms count has too few
+# pulses (steps of 0.28 m/s at the rim) for the starting strategy.
 sensors:
   radar:
     mounting_angle_deg: 45
@@ -104,3 +105,9 @@ sensors:
     frequency_resolution_Hz: 2
     min_valid_speed_kmh: 5
     failure: {mode: dropout, at_s: 30.0}
+  wheel_speed:
+    pulses_per_revolution: 600
+    mode: automatic
+    gate_time_s: 0.02
+    period_mode_below_rad_s: 20
+    clock_frequency_Hz: 1000000

@@ -11,6 +11,8 @@
 //                      slowest one by more than the threshold Δa is caught before its speed
 //                      difference has grown (the speed it gains over the window beyond Δa·W);
 //   s_i = speed term + acceleration term.
+// V_floor is the caller's: the creep speed floor, or a larger one (the supervisor's
+// slip_speed_floor) that lowers the gain of the slip control at standstill.
 // The PI controllers act on s_i against their creep targets as on the radar-based estimate.
 #pragma once
 

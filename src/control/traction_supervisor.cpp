@@ -21,7 +21,7 @@ std::string kmh(double speed_m_s) {
 
 TractionSupervisor::TractionSupervisor(const SupervisorSettings& settings, double sample_period_s)
     : settings_(settings),
-      estimator_(sample_period_s),
+      estimator_(sample_period_s, settings.acceleration_window_s),
       detector_(sample_period_s, settings.acceleration_window_s, settings.acceleration_threshold_m_s2),
       invalid_since_(kNotHolding),
       disagree_since_(kNotHolding),
@@ -48,7 +48,7 @@ const SupervisorDecision& TractionSupervisor::update(const SupervisorInputs& in)
       std::max((1.0 + s.acceleration_margin) * in.achievable_acceleration_m_s2, kMinimumAccelerationLimit_m_s2);
   const double wheel_speed = estimator_.update(in.axle_speed_m_s, acceleration_limit_m_s2_);
   const std::array<double, AxleSlipDetector::kAxles>& signal =
-      detector_.update(in.axle_speed_m_s, wheel_speed, in.speed_floor_m_s);
+      detector_.update(in.axle_speed_m_s, wheel_speed, std::max(in.speed_floor_m_s, s.slip_speed_floor_m_s));
 
   // The radar against the wheel-based estimate.
   const double radar = in.radar_speed_m_s;

@@ -5,6 +5,7 @@
 //             slip signal of control/axle_slip_detector.h in place of the creep estimate;
 //   creep     the radar's ground speed; the controllers estimate creep from it (6.3);
 //   safety    as starting: V̂ and the slip signal, the radar ignored.
+// The wheel-based estimate settles (no rise limit) over the first acceleration window.
 // The achievable acceleration a_max = available tractive effort / train mass (the caller's),
 // with the margin: a_lim = max((1 + margin)·a_max, 0.02 m/s²).
 // Switches (v_up = starting speed, v_down = v_up − hysteresis; "agreeing": the radar's V_r
@@ -43,6 +44,8 @@ struct SupervisorSettings {
   double acceleration_margin = 0.05;            ///< a_lim = (1 + margin)·a_max [-]
   double acceleration_threshold_m_s2 = 2.0;     ///< Δa over the slowest axle [m/s²]
   double acceleration_window_s = 0.2;           ///< W of the axle accelerations [s]
+  /// The slip signal's denominator is max(V̂, this, the creep speed floor); 0: the floor alone [m/s]
+  double slip_speed_floor_m_s = 0.0;
 };
 
 struct SupervisorInputs {

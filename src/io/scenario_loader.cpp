@@ -271,6 +271,8 @@ void readSupervisor(const ConfigNode& node, Scenario& sc) {
   s.acceleration_threshold_m_s2 =
       node.number("acceleration_threshold_m_s2", 2.0, NumberRule::between(0.0, 100.0, "m/s^2"));
   s.acceleration_window_s = node.number("acceleration_window_s", 0.2, NumberRule::above(0.0, 10.0, "s"));
+  s.slip_speed_floor_m_s =
+      kmhToMps(node.number("slip_speed_floor_kmh", 0.0, NumberRule::between(0.0, 100.0, "km/h, 0 = simulation.creep_speed_floor_m_s")));
 }
 
 void readControl(const ConfigNode& node, Scenario& sc) {
