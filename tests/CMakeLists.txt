@@ -20,6 +20,8 @@ add_executable(locosim_tests
   control/pi_slip_controller_test.cpp
   control/creep_target_test.cpp
   control/traction_controller_test.cpp
+  control/traction_supervisor_test.cpp
+  model/supervisor_model_test.cpp
   core/heun_test.cpp
   core/provenance_test.cpp
   core/simbody_ndebug_test.cpp
@@ -69,6 +71,8 @@ add_test(NAME scripts.plot_results
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_results_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_axle_loads
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_axle_loads_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts.strategy_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/strategy_report_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_adhesion_study
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_adhesion_study_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_track
