@@ -8,7 +8,9 @@ condition differs from the first segment's, up to the next segment. For each axl
 from the model's geometry, (x_patch − x_axle)/V with x_axle the axle's position at t = 0
 (/model@axle_x) and V the mean speed, then measured (the first row at which the axle centre
 has passed x_patch); the time of its creep peak (/axles/creep, largest within 1.5 s after
-entry) and that peak; the peak's delay after axle 1's against the axle spacing ÷ speed (the
+entry) and that peak; the slip's onset (the first row from 0.1 s before entry at which the
+creep has risen by 0.005 above its mean over the 0.5 s before entry), its time after entry and
+its delay after axle 1's against the axle spacing ÷ speed in control periods; the peak's delay after axle 1's against the axle spacing ÷ speed (the
 offset the geometry predicts) and the difference in control periods (a creep peak is a slip
 only where the patch limits the axle's adhesion: in a cleaned run the trailing axles' "peaks"
 are the largest creep of a window without slip); the axle's mean
@@ -27,6 +29,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import locosim_results as lr  # noqa: E402
+
+
+ONSET_RISE = 0.005  # creep rise above the level before entry that marks the slip's onset [-]
 
 
 def patch_of(path):
@@ -60,9 +65,15 @@ def axle_runs(path):
         creep = axles[f"creep[axle={k + 1}]"].values
         window = (t >= entry) & (t <= entry + 1.5)
         i_peak = np.flatnonzero(window)[np.argmax(creep[window])] if window.any() else 0
+        # Slip onset: the first row from 0.1 s before entry at which the creep has risen by
+        # ONSET_RISE above its mean over the 0.5 s before entry.
+        before = (t >= entry - 0.5) & (t < entry)
+        level = float(creep[before].mean()) if before.any() else float(creep[0])
+        rising = np.flatnonzero((t >= entry - 0.1) & (t <= entry + 1.5) & (creep > level + ONSET_RISE))
+        onset = t[rising[0]] if rising.size else float("nan")
         mu = axles[f"mu_est[axle={k + 1}]"].values
         rows.append({"axle": k + 1, "x_axle_m": xa, "entry_predicted_s": (x0 - xa) / V, "entry_s": entry,
-                     "exit_s": exit_, "creep_peak_s": t[i_peak], "creep_peak": creep[i_peak],
+                     "exit_s": exit_, "creep_peak_s": t[i_peak], "creep_peak": creep[i_peak], "slip_onset_s": onset,
                      "mu_in_patch": float(mu[inside].mean()) if inside.any() else float("nan")})
     first_entry = rows[0]["entry_s"]
     last_exit = rows[-1]["exit_s"]
@@ -89,6 +100,10 @@ def main():
         for suffix, run in runs:
             q = run[k]
             delay = q["creep_peak_s"] - run[0]["creep_peak_s"]
+            onset_delay = q["slip_onset_s"] - run[0]["slip_onset_s"]
+            row[f"slip_onset_s{suffix}"] = round(q["slip_onset_s"], 4)
+            row[f"onset_after_entry_s{suffix}"] = round(q["slip_onset_s"] - q["entry_s"], 4)
+            row[f"onset_delay_error_control_periods{suffix}"] = round((onset_delay - row["spacing_over_speed_s"]) / period, 1)
             row[f"creep_peak{suffix}"] = round(q["creep_peak"], 5)
             row[f"creep_peak_s{suffix}"] = round(q["creep_peak_s"], 4)
             row[f"peak_after_entry_s{suffix}"] = round(q["creep_peak_s"] - q["entry_s"], 4)
