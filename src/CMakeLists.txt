@@ -35,6 +35,7 @@ add_library(locosim_lib STATIC
   model/locomotive_mechanics.cpp
   model/planar_mechanics.cpp
   model/spatial_mechanics.cpp
+  model/leading_wagon.cpp
   model/spatial_forces.cpp
   model/spatial_suspension_elements.cpp
   model/track_follower.cpp

@@ -32,6 +32,8 @@ add_executable(locosim_tests
   model/reference_studies_test.cpp
   model/locomotive_model_test.cpp
   model/spatial_model_test.cpp
+  model/leading_wagon_test.cpp
+  model/spatial_coupler_test.cpp
   model/curve_load_shift_test.cpp
   model/curve_traction_drive_test.cpp
   model/result_signals_test.cpp

@@ -25,6 +25,7 @@
 #include "powertrain/power_plant.h"
 #include "sensors/sensor_settings.h"
 #include "track/track_design.h"
+#include "vehicle/leading_wagon_data.h"
 #include "vehicle/train_resistance.h"
 
 namespace locosim {
@@ -89,6 +90,8 @@ struct Scenario {
   double target_speed_m_s = std::numeric_limits<double>::quiet_NaN();
 
   TrainComposition train;
+  /// train.leading_wagon: the wagon the spatial model couples to by a 3-D draw bar.
+  LeadingWagonData leading_wagon;
   ResistanceModel resistance = ResistanceModel::ModifiedDavis;
   /// The full model applies the locomotive's own share of the Davis resistance separately.
   ResistanceModel locomotive_resistance = ResistanceModel::ModifiedDavis;

@@ -126,6 +126,20 @@ void readLocomotiveModel(const ConfigNode& node, Scenario& sc) {
   sc.locomotive = std::move(description);
 }
 
+/// train.leading_wagon: the wagon the spatial model's draw bar couples to (model/leading_wagon.h);
+/// every key optional, the defaults those of a heavy-haul wagon.
+void readLeadingWagon(const ConfigNode& node, Scenario& sc) {
+  LeadingWagonData& w = sc.leading_wagon;
+  w.bogie_centre_spacing_m =
+      node.number("bogie_centre_spacing_m", w.bogie_centre_spacing_m, NumberRule::above(1.0, 40.0, "m between the bogie centres"));
+  w.overhang_m = node.number("overhang_m", w.overhang_m,
+                             NumberRule::between(0.0, 10.0, "m from the front bogie centre to the coupler pivot"));
+  w.draw_bar_length_m = node.number("draw_bar_length_m", w.draw_bar_length_m,
+                                    NumberRule::between(0.2, 5.0, "m from the locomotive's coupler point to the wagon's pivot"));
+  if (const auto height = node.optionalNumber("coupler_height_m", NumberRule::between(0.3, 2.0, "m above the rails")))
+    w.coupler_height_m = *height;
+}
+
 void readTrain(const ConfigNode& node, Scenario& sc) {
   sc.train.wagons = static_cast<int>(node.integer("wagons", 0, 500));
   sc.train.wagon_mass_kg = node.number("wagon_mass_kg", NumberRule::above(0.0, 1e6, "kg"));
@@ -137,6 +151,12 @@ void readTrain(const ConfigNode& node, Scenario& sc) {
     const std::string own = node.choice("locomotive_resistance", resistance, {"modified_davis", "none"});
     sc.locomotive_resistance = own == "none" ? ResistanceModel::None : ResistanceModel::ModifiedDavis;
   }
+  if (!node.has("leading_wagon")) return;  // the defaults of LeadingWagonData
+  if (sc.locomotive && sc.dimensions == ModelDimensions::Spatial)
+    readLeadingWagon(node.child("leading_wagon"), sc);
+  else
+    node.fail("leading_wagon", "is for the spatial model (locomotive_model.dimensions: spatial); the planar models "
+                               "couple the train along the track");
 }
 
 /// power_plant.drive and the parameter section of each drive technology. A section may stand

@@ -23,7 +23,10 @@ SpatialForces::SpatialForces(const LocomotiveDescription& description, SpatialFo
       table_(std::move(table)),
       bodies_(std::move(bodies)),
       train_(train),
-      subsystem_(subsystem) {
+      subsystem_(subsystem),
+      wagon_(settings_.leading_wagon, std::isnan(settings_.leading_wagon.coupler_height_m)
+                                          ? description.coupler().point.z
+                                          : settings_.leading_wagon.coupler_height_m) {
   const auto& data = description.bodies();
   elements_ = spatialSuspensionElements(description);
   readings_.resize(elements_.size());
@@ -127,20 +130,32 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
       forces[bogie_index][0] -= T * axle_axis;
     }
   }
-  // Coupler at its height to the trailing train, along the track at the coupler (tension positive).
+  // The coupler: a draw bar from the carbody's coupler point to the leading wagon's pivot, its
+  // force along the bar (tension positive) from its length's change; on the train coordinate the
+  // bar's force along the wagon's axis.
   const int carbody = LocomotiveDescription::kCarbody;
   const SimTK::MobilizedBodyIndex carbody_index = bodies_[carbody].getMobilizedBodyIndex();
   const Vec3 rc = X[carbody].R() * coupler_station_;
-  TrackFollower& coupler_follower = followers_[kAxles];
-  const Vec3 tangent = toSimTK(coupler_follower.follow(X[carbody].p() + rc).tangent());
-  const double train_s = train_.getOneQ(state, 0);
-  const double gap = coupler_follower.chainage_m() - train_s;
-  const double gap_rate = ~(v[carbody] + w[carbody] % rc) * tangent - train_.getOneU(state, 0);
+  const Vec3 coupler_point = X[carbody].p() + rc;
+  const TrackFrame& coupler_frame = followers_[kAxles].follow(coupler_point);
+  const double train_s = train_.getOneQ(state, 0), train_speed = train_.getOneU(state, 0);
+  CouplerReading& bar = coupler_;
+  bar.wagon = wagon_.place(*track_, train_s);
+  const Vec3 span = coupler_point - bar.wagon.coupler_point;
+  const double length = span.norm();
+  const Vec3 along = span / length;  // wagon pivot → locomotive coupler point
+  const double length_rate = ~(v[carbody] + w[carbody] % rc - bar.wagon.coupler_point_rate * train_speed) * along;
   const CouplerData& coupler = description_.coupler();
-  coupler_force_ = coupler.stiffness_N_per_m * gap + coupler.damping_Ns_per_m * gap_rate;
-  addForceAt(forces, carbody_index, rc, -coupler_force_ * tangent);
+  bar.tension_N = coupler.stiffness_N_per_m * (length - wagon_.data().draw_bar_length_m) +
+                  coupler.damping_Ns_per_m * length_rate;
+  addForceAt(forces, carbody_index, rc, -bar.tension_N * along);
+  bar.wagon_axial_force_N = bar.tension_N * (~along * bar.wagon.axes.x().asVec3());
   const SimTK::MobilizedBodyIndex train_index = train_.getMobilizedBodyIndex();
-  forces[train_index][1] += Vec3(coupler_force_, 0, 0);
+  forces[train_index][1] += Vec3(bar.wagon_axial_force_N, 0, 0);
+  bar.force_track = ~toSimTK(coupler_frame.rotation) * (bar.tension_N * along);
+  const Vec3 in_carbody = ~X[carbody].R() * along;
+  bar.yaw_rad = std::atan2(in_carbody[1], in_carbody[0]);
+  bar.pitch_rad = std::atan2(-in_carbody[2], std::hypot(in_carbody[0], in_carbody[1]));
   // Running resistances: the locomotive's at rail level under the carbody centre, along the
   // track there; the train's on its body, with its weight's component along the gradient.
   const Vec3 carbody_tangent = toSimTK(followers_[kAxles + 1].follow(X[carbody].p()).tangent());

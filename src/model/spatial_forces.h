@@ -4,7 +4,8 @@
 // designed track at its own chainage (contact/wheelset_rail_contact.h: contact table, Hertz
 // normal force from the penetration, Polach combined creep per contact point), the motor
 // torques about each axle with their nose reactions on the bogie, the coupler to the trailing
-// train along the track, the running resistances, and the trailing train's weight on the
+// train as a 3-D draw bar from the carbody's coupler point to the leading wagon's coupler pivot
+// (model/leading_wagon.h), the running resistances, and the trailing train's weight on the
 // gradient. It records the per-wheel contact results and the elements' states of the last
 // realisation for the run loop and the outputs.
 // Frame: Simbody Ground, x east/forward at chainage 0, y left, z up; the track defines the
@@ -20,6 +21,7 @@
 #include "contact/friction_schedule.h"
 #include "contact/wheelset_contact_table.h"
 #include "contact/wheelset_rail_contact.h"
+#include "model/leading_wagon.h"
 #include "model/locomotive_mechanics.h"
 #include "model/spatial_suspension_elements.h"
 #include "model/track_follower.h"
@@ -40,6 +42,21 @@ struct SpatialForceSettings {
   TrainResistance locomotive_resistance;  ///< on the carbody, at rail level
   TrainResistance train_resistance;       ///< on the trailing-train body
   double train_mass_kg = 0.0;             ///< the trailing train's mass, for its weight on the gradient
+  LeadingWagonData leading_wagon;         ///< the wagon at the draw bar's far end
+};
+
+/// The draw bar of the last realisation.
+struct CouplerReading {
+  double tension_N = 0.0;        ///< along the bar, tension positive
+  /// The force of the locomotive on the train, in the track frame at the locomotive's coupler
+  /// point: longitudinal (forward), lateral (left), vertical (up) [N].
+  SimTK::Vec3 force_track{0.0};
+  /// The bar's direction from the wagon's pivot to the locomotive's coupler point in carbody
+  /// axes: yaw (its locomotive end to the left, positive) and pitch (its locomotive end lower,
+  /// positive) relative to the carbody's x axis [rad].
+  double yaw_rad = 0.0, pitch_rad = 0.0;
+  double wagon_axial_force_N = 0.0;  ///< on the train coordinate: the bar's force along the wagon's axis
+  LeadingWagonPose wagon;
 };
 
 class SpatialForces : public SimTK::Force::Custom::Implementation {
@@ -48,7 +65,8 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   static constexpr int kWheels = 2 * kAxles;
 
   /// `bodies`: the mobilised bodies in LocomotiveDescription order; `train`: the trailing train
-  /// on a slider whose coordinate is the chainage of its coupler face.
+  /// on a slider whose coordinate is the chainage of the front of its draw bar (where it meets
+  /// the locomotive's coupler point at zero extension, model/leading_wagon.h).
   SpatialForces(const LocomotiveDescription& description, SpatialForceSettings settings,
                 std::shared_ptr<const TrackDesign> track, std::shared_ptr<const WheelsetContactTable> table,
                 std::vector<SimTK::MobilizedBody> bodies, SimTK::MobilizedBody train, SimTK::GeneralForceSubsystem& subsystem);
@@ -65,7 +83,8 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   const std::array<WheelsetContactResult, kAxles>& wheelsetContacts() const { return contacts_; }
   /// Chainage and track frame of each wheelset centre.
   const TrackFollower& wheelsetFollower(int axle_index) const { return followers_[axle_index]; }
-  double couplerForce_N() const { return coupler_force_; }
+  double couplerForce_N() const { return coupler_.tension_N; }
+  const CouplerReading& coupler() const { return coupler_; }
   double locomotiveResistance_N() const { return locomotive_resistance_; }
   double trainResistance_N() const { return train_resistance_; }
   double trainWeightAlongTrack_N() const { return train_weight_; }  ///< downhill positive
@@ -84,6 +103,7 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   SimTK::GeneralForceSubsystem& subsystem_;
   std::vector<NamedSpringDamper> elements_;
   SimTK::Vec3 coupler_station_;
+  LeadingWagon wagon_;
   std::array<double, kWheels> static_load_{};
   std::array<WheelsetContactSettings, kAxles> contact_settings_;  // with each wheel's static offset
   mutable SimTK::DiscreteVariableIndex drive_state_;
@@ -91,7 +111,8 @@ class SpatialForces : public SimTK::Force::Custom::Implementation {
   mutable std::vector<ElementReading> readings_;
   mutable std::array<WheelContact, kWheels> wheels_{};
   mutable std::array<WheelsetContactResult, kAxles> contacts_{};
-  mutable double coupler_force_ = 0.0, locomotive_resistance_ = 0.0, train_resistance_ = 0.0, train_weight_ = 0.0;
+  mutable CouplerReading coupler_;
+  mutable double locomotive_resistance_ = 0.0, train_resistance_ = 0.0, train_weight_ = 0.0;
 };
 
 }  // namespace locosim

@@ -33,6 +33,7 @@ struct SpatialChannels {
   int lateral_force, y_over_q, creepage_lateral, spin, contact_angle, rolling_radius, wheel_position, rail_position,
       wear, creep_power, normal_power, flange_force, flange;
   int axle_lateral, axle_yaw, axle_roll;
+  int coupler_force_track, coupler_yaw, coupler_pitch, coupler_wagon_axial, wagon_chainage;
 
   SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements) {
     const Coordinate body = bodyCoordinate(d);
@@ -94,6 +95,22 @@ struct SpatialChannels {
                       "wheelset yaw relative to the track tangent, + turned to the left (towards +y); in a left curve a "
                       "leading wheelset turned outwards has a negative angle"});
     axle_roll = l.add({"/axles/roll", "axle", kAxles, "rad", "wheelset roll relative to the track, + lifts the left wheel"});
+
+    l.addCoordinate(Coordinate{"track_axis", "axis of the track frame", {}, {"longitudinal", "lateral", "vertical"}});
+    coupler_force_track = l.add({"/coupler/force_track", "track_axis", 3, "N",
+                                 "force of the locomotive on the train through the draw bar, in the track frame at the "
+                                 "locomotive's coupler point: forward, left, up positive (longitudinal = tension)"});
+    coupler_yaw = l.add({"/coupler/angle_yaw", "rad",
+                         "draw bar (wagon pivot to locomotive coupler point) relative to the carbody's x axis, its "
+                         "locomotive end to the left positive"});
+    coupler_pitch = l.add({"/coupler/angle_pitch", "rad",
+                           "draw bar relative to the carbody's x axis, its locomotive end lower positive"});
+    coupler_wagon_axial = l.add({"/coupler/wagon_axial_force", "N",
+                                 "the draw bar's force on the leading wagon along the wagon's axis (on the train "
+                                 "coordinate), forward positive"});
+    l.addCoordinate(Coordinate{"wagon_bogie", "bogie centre of the leading wagon", {}, {"front", "rear"}});
+    wagon_chainage = l.add({"/leading_wagon/bogie_chainage", "wagon_bogie", 2, "m",
+                            "chainage of the leading wagon's bogie centres on the track centreline"});
   }
 };
 
@@ -153,6 +170,7 @@ class SpatialMechanics : public LocomotiveMechanics {
     settings.locomotive_resistance = TrainResistance::locomotiveShare(sc.train, sc.locomotive_resistance);
     settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
     settings.train_mass_kg = wagons_mass_;
+    settings.leading_wagon = sc.leading_wagon;
     force_ = new SpatialForces(d, settings, track_, table_, bodies_, train_, forces_);
     SimTK::Force::Custom force_element(forces_, force_);
 
@@ -260,6 +278,13 @@ class SpatialMechanics : public LocomotiveMechanics {
       row[c.lateral_acceleration + b] = ~body.getBodyOriginAcceleration(state_) * R.y().asVec3();
     }
     c.suspension->write(row, force_->elementReadings());
+    const CouplerReading& bar = force_->coupler();
+    for (int k = 0; k < 3; ++k) row[c.coupler_force_track + k] = bar.force_track[k];
+    row[c.coupler_yaw] = bar.yaw_rad;
+    row[c.coupler_pitch] = bar.pitch_rad;
+    row[c.coupler_wagon_axial] = bar.wagon_axial_force_N;
+    row[c.wagon_chainage] = bar.wagon.front_bogie_chainage_m;
+    row[c.wagon_chainage + 1] = bar.wagon.rear_bogie_chainage_m;
     for (int a = 0; a < kAxles; ++a) {
       const WheelsetContactResult& ws = force_->wheelsetContacts()[a];
       row[c.axle_lateral + a] = ws.lateral_displacement_m;

@@ -5,7 +5,8 @@
 // ground coordinates — the track's centreline is computed and each body finds its own place
 // on it (model/track_follower.h), so curvature, cant and gradient enter through the wheel–rail
 // contact and gravity and every inertial effect is Simbody's exact one (docs/model.md,
-// "Spatial model"). Plus the trailing train on a slider whose coordinate is its chainage, the
+// "Spatial model"). Plus the trailing train on a slider whose coordinate is its chainage (its
+// leading wagon placed on the track from it, coupled by a 3-D draw bar), the
 // force element of model/spatial_forces.h, the wheel–rail contact table built once per run,
 // and the outputs relative to the track: per body, per wheel, per wheelset, per element.
 // Frame: Ground x east/forward at chainage 0, y left, z up.

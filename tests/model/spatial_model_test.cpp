@@ -86,8 +86,8 @@ TEST(SpatialModel, StaticWheelLoadsCarryTheWeightEqually) {
 
 /// Newton's second law for the whole locomotive in the circular curve, along the track's lateral
 /// axis and normal: the rails' forces on the 12 wheels carry the mass times the track-plane
-/// acceleration V²κ·cos φ − g·sin φ (and M·(g·cos φ + V²κ·sin φ) along the normal); the coupler
-/// pulls along the tangent. Steady curving, so the bodies' own accelerations relative to the
+/// acceleration V²κ·cos φ − g·sin φ (and M·(g·cos φ + V²κ·sin φ) along the normal), with the
+/// draw bar's lateral pull on the locomotive. Steady curving, so the bodies' own accelerations relative to the
 /// track are small: checked against 2 % of the lateral and 0.2 % of the vertical force.
 /// The heavy-haul curve's geometry, shortened: 40 m tangent, a 40 m transition to R = 300 m
 /// with 100 mm cant, 120 m of the circle; the run ends with the locomotive in the circle. One
@@ -128,7 +128,8 @@ void expectCurveForceBalance(const std::string& config) {
   const MemoryResults& r = run.results;
   const double mass = sc.locomotive->totalMass_kg();
   const std::vector<double> kappa = r.series("/track/curvature", 0),
-                            cant = r.series("/track/cant", 0), V = r.series("/vehicle/speed");
+                            cant = r.series("/track/cant", 0), V = r.series("/vehicle/speed"),
+                            coupler_lateral = r.series("/coupler/force_track", 1);
   std::vector<std::vector<double>> Y(12), Q(12);
   for (int w = 0; w < 12; ++w) {
     Y[w] = r.series("/wheels/lateral_force", w);
@@ -144,7 +145,7 @@ void expectCurveForceBalance(const std::string& config) {
       Fn += Q[w][i];
     }
     const double phi = std::asin(cant[i] / spacing);
-    lateral += Fl;
+    lateral += Fl - coupler_lateral[i];  // the draw bar's pull on the locomotive: minus its pull on the train
     normal += Fn;
     expected_lateral += mass * (V[i] * V[i] * kappa[i] * std::cos(phi) - kGravity * std::sin(phi));
     expected_normal += mass * (kGravity * std::cos(phi) + V[i] * V[i] * kappa[i] * std::sin(phi));
