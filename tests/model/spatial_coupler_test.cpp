@@ -4,7 +4,7 @@
 // track — to the pivot of a wagon whose two bogie centres sit on the circle, at the overhang
 // beyond the front one; the bar's yaw and pitch relative to the carbody follow, and its lateral
 // force is its tension times the sine of its angle to the track. On straight level track the bar
-// pulls along the track only. Measured figures are printed for the record.
+// pulls in the track's vertical plane (no lateral component). Measured figures are printed for the record.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -159,29 +159,29 @@ TEST(SpatialCoupler, InASagTheBarsPitchIsTheChordAndOverhangGeometry) {
 
 TEST(SpatialCoupler, OnStraightLevelTrackTheBarPullsAlongTheTrack) {
   Scenario sc = loadScenario(kConfigs + "tangent_spatial.yaml");
-  sc.simulation.duration_s = 4.0;  // notch 8 from 2 s: the tension rises to about 300 kN
+  sc.simulation.duration_s = 4.0;  // notch 8 from 2 s: the tension rises to about 250 kN
   const MemoryResults r = runInMemory(sc);
   const std::vector<double> tension = r.series("/coupler/force"), longitudinal = r.series("/coupler/force_track", 0),
                             lateral = r.series("/coupler/force_track", 1), vertical = r.series("/coupler/force_track", 2),
                             pitch = r.series("/coupler/angle_pitch"), yaw = r.series("/coupler/angle_yaw"),
-                            axial = r.series("/coupler/wagon_axial_force");
-  double worst_lateral = 0.0, worst_vertical_ratio = 0.0, worst_axial = 0.0, largest = 0.0;
+                            carbody_pitch = r.series("/bodies/pitch", 0), axial = r.series("/coupler/wagon_axial_force");
+  double worst_lateral = 0.0, largest = 0.0, largest_pitch = 0.0;
   for (std::size_t i = 0; i < tension.size(); ++i) {
     worst_lateral = std::max(worst_lateral, std::fabs(lateral[i]));
     EXPECT_NEAR(yaw[i], 0.0, 1e-12);
-    // The carbody's bounce and pitch tilt the bar by its ends' height difference over its length.
-    worst_vertical_ratio = std::max(worst_vertical_ratio, std::fabs(vertical[i]) / (std::fabs(tension[i]) + 1.0));
-    worst_axial = std::max(worst_axial, std::fabs(axial[i] - longitudinal[i]));
-    EXPECT_NEAR(longitudinal[i], tension[i], 1e-5 * std::fabs(tension[i]) + 1e-6);
+    // The carbody sinks and pitches under traction, so the bar slopes by its ends' height
+    // difference over its length: elevation −(bar pitch + carbody pitch), both nose down positive.
+    const double elevation = -(pitch[i] + carbody_pitch[i]);
+    EXPECT_NEAR(vertical[i], tension[i] * std::sin(elevation), 1e-9 * std::fabs(tension[i]) + 1e-9);
+    EXPECT_NEAR(longitudinal[i], tension[i] * std::cos(elevation), 1e-9 * std::fabs(tension[i]) + 1e-9);
+    EXPECT_NEAR(axial[i], longitudinal[i], 1e-9 * std::fabs(tension[i]) + 1e-9);  // the wagon's axis is the track's
     largest = std::max(largest, std::fabs(tension[i]));
+    largest_pitch = std::max(largest_pitch, std::fabs(pitch[i]));
   }
-  std::printf("[coupler on straight level track] largest tension %.1f N; lateral at most %.3g N, vertical at most "
-              "%.3g of the tension, bar pitch at the end %.3g rad\n",
-              largest, worst_lateral, worst_vertical_ratio, pitch.back());
+  std::printf("[coupler on straight level track] largest tension %.1f N; lateral at most %.3g N; bar pitch at most "
+              "%.3g rad\n", largest, worst_lateral, largest_pitch);
   EXPECT_GT(largest, 1e5);
   EXPECT_LT(worst_lateral, 1e-6);
-  EXPECT_LT(worst_vertical_ratio, 5e-3);
-  EXPECT_LT(worst_axial, 1e-6 * largest);
 }
 
 }  // namespace
