@@ -2,6 +2,8 @@
 // every kind of bad input is rejected with a message naming file, line, key, value and
 // what was expected.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <unistd.h>
 
 #include <sys/stat.h>
@@ -438,6 +440,32 @@ TEST(StrictReading, FilesThatAreNotConfigsAreRefusedBeforeParsing) {
   EXPECT_NE(big.find(" bytes; a config file may be at most 4194304 bytes"), std::string::npos) << big;
   const std::string long_name = (dir / (std::string(300, 'n') + ".yaml")).string();
   EXPECT_EQ(fileErrorOf(long_name), long_name + ": cannot open the config file: File name too long");
+}
+
+/// The spatial straight-track config with its model files found from any directory and `section`
+/// added under `train:`.
+std::string spatialWithTrainSection(const std::string& section) {
+  std::string text = readFile(std::string(LOCOSIM_SOURCE_DIR) + "/configs/tangent_spatial.yaml");
+  const std::string models = std::string(LOCOSIM_SOURCE_DIR) + "/models/";
+  for (auto at = text.find("../models/"); at != std::string::npos; at = text.find("../models/", at + models.size()))
+    text.replace(at, 10, models);
+  return replaced(text, "train:                         # one locomotive + 30 coal wagons (SPEC.md §6)\n",
+                  "train:\n" + section);
+}
+
+TEST(ScenarioLoader, LeadingWagonIsReadForTheSpatialModelOnly) {
+  const Scenario sc = loadScenarioText(spatialWithTrainSection("  leading_wagon: {overhang_m: 3.5}\n"), "wagon.yaml");
+  EXPECT_EQ(sc.leading_wagon.overhang_m, 3.5);
+  EXPECT_EQ(sc.leading_wagon.bogie_centre_spacing_m, 10.0);
+  EXPECT_EQ(sc.leading_wagon.draw_bar_length_m, 1.7);
+  EXPECT_TRUE(std::isnan(sc.leading_wagon.coupler_height_m));
+  const std::string range = errorOf(spatialWithTrainSection("  leading_wagon: {draw_bar_length_m: 0.0}\n"));
+  EXPECT_NE(range.find("train.leading_wagon.draw_bar_length_m = '0.0': is out of range"), std::string::npos) << range;
+  const std::string unknown = errorOf(spatialWithTrainSection("  leading_wagon: {overhang: 2.0}\n"));
+  EXPECT_NE(unknown.find("train.leading_wagon.overhang"), std::string::npos) << unknown;
+  const std::string planar = errorOf(replaced(readFile(kCase1), "  wagons: 30", "  leading_wagon: {overhang_m: 2.0}\n  wagons: 30"));
+  EXPECT_NE(planar.find("train.leading_wagon"), std::string::npos) << planar;
+  EXPECT_NE(planar.find("is for the spatial model"), std::string::npos) << planar;
 }
 
 }  // namespace
