@@ -130,6 +130,7 @@ void readLocomotiveModel(const ConfigNode& node, Scenario& sc) {
 /// every key optional, the defaults those of a heavy-haul wagon.
 void readLeadingWagon(const ConfigNode& node, Scenario& sc) {
   LeadingWagonData& w = sc.leading_wagon;
+  w.enabled = true;
   w.bogie_centre_spacing_m =
       node.number("bogie_centre_spacing_m", w.bogie_centre_spacing_m, NumberRule::above(1.0, 40.0, "m between the bogie centres"));
   w.overhang_m = node.number("overhang_m", w.overhang_m,
@@ -151,7 +152,7 @@ void readTrain(const ConfigNode& node, Scenario& sc) {
     const std::string own = node.choice("locomotive_resistance", resistance, {"modified_davis", "none"});
     sc.locomotive_resistance = own == "none" ? ResistanceModel::None : ResistanceModel::ModifiedDavis;
   }
-  if (!node.has("leading_wagon")) return;  // the defaults of LeadingWagonData
+  if (!node.has("leading_wagon")) return;  // the coupler along the track
   if (sc.locomotive && sc.dimensions == ModelDimensions::Spatial)
     readLeadingWagon(node.child("leading_wagon"), sc);
   else

@@ -130,38 +130,49 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
       forces[bogie_index][0] -= T * axle_axis;
     }
   }
-  // The coupler: a draw bar from the carbody's coupler point to the leading wagon's pivot, its
-  // force along the bar (tension positive) from its length's change; on the train coordinate the
-  // bar's force along the wagon's axis.
   const int carbody = LocomotiveDescription::kCarbody;
   const SimTK::MobilizedBodyIndex carbody_index = bodies_[carbody].getMobilizedBodyIndex();
+  const SimTK::MobilizedBodyIndex train_index = train_.getMobilizedBodyIndex();
   const Vec3 rc = X[carbody].R() * coupler_station_;
   const Vec3 coupler_point = X[carbody].p() + rc;
   const TrackFrame& coupler_frame = followers_[kAxles].follow(coupler_point);
   const double train_s = train_.getOneQ(state, 0), train_speed = train_.getOneU(state, 0);
-  CouplerReading& bar = coupler_;
-  bar.wagon = wagon_.place(*track_, train_s);
-  const Vec3 span = coupler_point - bar.wagon.coupler_point;
-  const double length = span.norm();
-  const Vec3 along = span / length;  // wagon pivot → locomotive coupler point
-  const double length_rate = ~(v[carbody] + w[carbody] % rc - bar.wagon.coupler_point_rate * train_speed) * along;
   const CouplerData& coupler = description_.coupler();
-  bar.tension_N = coupler.stiffness_N_per_m * (length - wagon_.data().draw_bar_length_m) +
-                  coupler.damping_Ns_per_m * length_rate;
-  addForceAt(forces, carbody_index, rc, -bar.tension_N * along);
-  bar.wagon_axial_force_N = bar.tension_N * (~along * bar.wagon.axes.x().asVec3());
-  const SimTK::MobilizedBodyIndex train_index = train_.getMobilizedBodyIndex();
-  forces[train_index][1] += Vec3(bar.wagon_axial_force_N, 0, 0);
-  bar.force_track = ~toSimTK(coupler_frame.rotation) * (bar.tension_N * along);
-  const Vec3 in_carbody = ~X[carbody].R() * along;
-  bar.yaw_rad = std::atan2(in_carbody[1], in_carbody[0]);
-  bar.pitch_rad = std::atan2(-in_carbody[2], std::hypot(in_carbody[0], in_carbody[1]));
+  CouplerReading& bar = coupler_;
+  if (!settings_.leading_wagon.enabled) {
+    // The coupler at its height to the trailing train, along the track at the coupler (tension
+    // positive), from the gap between its chainage and the train coordinate.
+    const Vec3 tangent = toSimTK(coupler_frame.tangent());
+    const double gap = followers_[kAxles].chainage_m() - train_s;
+    const double gap_rate = ~(v[carbody] + w[carbody] % rc) * tangent - train_speed;
+    bar.tension_N = coupler.stiffness_N_per_m * gap + coupler.damping_Ns_per_m * gap_rate;
+    addForceAt(forces, carbody_index, rc, -bar.tension_N * tangent);
+    forces[train_index][1] += Vec3(bar.tension_N, 0, 0);
+  } else {
+    // A draw bar from the carbody's coupler point to the leading wagon's pivot, its force along
+    // the bar (tension positive) from its length's change; on the train coordinate the bar's
+    // force along the wagon's axis.
+    bar.wagon = wagon_.place(*track_, train_s);
+    const Vec3 span = coupler_point - bar.wagon.coupler_point;
+    const double length = span.norm();
+    const Vec3 along = span / length;  // wagon pivot → locomotive coupler point
+    const double length_rate = ~(v[carbody] + w[carbody] % rc - bar.wagon.coupler_point_rate * train_speed) * along;
+    bar.tension_N = coupler.stiffness_N_per_m * (length - wagon_.data().draw_bar_length_m) +
+                    coupler.damping_Ns_per_m * length_rate;
+    addForceAt(forces, carbody_index, rc, -bar.tension_N * along);
+    bar.wagon_axial_force_N = bar.tension_N * (~along * bar.wagon.axes.x().asVec3());
+    forces[train_index][1] += Vec3(bar.wagon_axial_force_N, 0, 0);
+    bar.force_track = ~toSimTK(coupler_frame.rotation) * (bar.tension_N * along);
+    const Vec3 in_carbody = ~X[carbody].R() * along;
+    bar.yaw_rad = std::atan2(in_carbody[1], in_carbody[0]);
+    bar.pitch_rad = std::atan2(-in_carbody[2], std::hypot(in_carbody[0], in_carbody[1]));
+  }
   // Running resistances: the locomotive's at rail level under the carbody centre, along the
   // track there; the train's on its body, with its weight's component along the gradient.
   const Vec3 carbody_tangent = toSimTK(followers_[kAxles + 1].follow(X[carbody].p()).tangent());
   locomotive_resistance_ = settings_.locomotive_resistance.propulsion(~v[carbody] * carbody_tangent);
   addForceAt(forces, carbody_index, Vec3(0), -locomotive_resistance_ * carbody_tangent);
-  train_resistance_ = settings_.train_resistance.propulsion(train_.getOneU(state, 0));
+  train_resistance_ = settings_.train_resistance.propulsion(train_speed);
   const double g = track_->gradient(std::clamp(train_s, 0.0, track_->length()));
   train_weight_ = settings_.train_mass_kg * kGravity * g / std::sqrt(1.0 + g * g);
   forces[train_index][1] += Vec3(-train_resistance_ - train_weight_, 0, 0);

@@ -33,9 +33,12 @@ struct SpatialChannels {
   int lateral_force, y_over_q, creepage_lateral, spin, contact_angle, rolling_radius, wheel_position, rail_position,
       wear, creep_power, normal_power, flange_force, flange;
   int axle_lateral, axle_yaw, axle_roll;
-  int coupler_force_track, coupler_yaw, coupler_pitch, coupler_wagon_axial, wagon_chainage;
+  int coupler_yaw, coupler_pitch, coupler_wagon_axial, wagon_chainage;
 
-  SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements) {
+  int coupler_force_track = -1;  ///< −1: the coupler acts along the track (no train.leading_wagon)
+
+  SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements,
+                  bool draw_bar) {
     const Coordinate body = bodyCoordinate(d);
     const int nb = body.size();
     l.addCoordinate(body);
@@ -96,6 +99,7 @@ struct SpatialChannels {
                       "leading wheelset turned outwards has a negative angle"});
     axle_roll = l.add({"/axles/roll", "axle", kAxles, "rad", "wheelset roll relative to the track, + lifts the left wheel"});
 
+    if (!draw_bar) return;
     l.addCoordinate(Coordinate{"track_axis", "axis of the track frame", {}, {"longitudinal", "lateral", "vertical"}});
     coupler_force_track = l.add({"/coupler/force_track", "track_axis", 3, "N",
                                  "force of the locomotive on the train through the draw bar, in the track frame at the "
@@ -171,6 +175,7 @@ class SpatialMechanics : public LocomotiveMechanics {
     settings.train_resistance = TrainResistance::wagonShare(sc.train, sc.resistance);
     settings.train_mass_kg = wagons_mass_;
     settings.leading_wagon = sc.leading_wagon;
+    leading_wagon_ = sc.leading_wagon;
     force_ = new SpatialForces(d, settings, track_, table_, bodies_, train_, forces_);
     SimTK::Force::Custom force_element(forces_, force_);
 
@@ -247,7 +252,7 @@ class SpatialMechanics : public LocomotiveMechanics {
   }
 
   void declareChannels(ChannelLayout& layout) override {
-    channels_ = std::make_unique<SpatialChannels>(layout, description_, force_->elements());
+    channels_ = std::make_unique<SpatialChannels>(layout, description_, force_->elements(), leading_wagon_.enabled);
   }
   void writeAttributes(ResultSink& sink) const override {
     sink.setAttribute("/model", "dimensions", std::string("spatial"));
@@ -279,12 +284,14 @@ class SpatialMechanics : public LocomotiveMechanics {
     }
     c.suspension->write(row, force_->elementReadings());
     const CouplerReading& bar = force_->coupler();
-    for (int k = 0; k < 3; ++k) row[c.coupler_force_track + k] = bar.force_track[k];
-    row[c.coupler_yaw] = bar.yaw_rad;
-    row[c.coupler_pitch] = bar.pitch_rad;
-    row[c.coupler_wagon_axial] = bar.wagon_axial_force_N;
-    row[c.wagon_chainage] = bar.wagon.front_bogie_chainage_m;
-    row[c.wagon_chainage + 1] = bar.wagon.rear_bogie_chainage_m;
+    for (int k = 0; k < 3 && c.coupler_force_track >= 0; ++k) row[c.coupler_force_track + k] = bar.force_track[k];
+    if (c.coupler_force_track >= 0) {
+      row[c.coupler_yaw] = bar.yaw_rad;
+      row[c.coupler_pitch] = bar.pitch_rad;
+      row[c.coupler_wagon_axial] = bar.wagon_axial_force_N;
+      row[c.wagon_chainage] = bar.wagon.front_bogie_chainage_m;
+      row[c.wagon_chainage + 1] = bar.wagon.rear_bogie_chainage_m;
+    }
     for (int a = 0; a < kAxles; ++a) {
       const WheelsetContactResult& ws = force_->wheelsetContacts()[a];
       row[c.axle_lateral + a] = ws.lateral_displacement_m;
@@ -332,6 +339,7 @@ class SpatialMechanics : public LocomotiveMechanics {
   double wagons_mass_ = 0.0;
   mutable std::array<TrackFollower, kBodies> followers_;
   std::unique_ptr<SpatialChannels> channels_;
+  LeadingWagonData leading_wagon_;
 };
 
 }  // namespace

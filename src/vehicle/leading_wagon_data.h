@@ -17,6 +17,9 @@ struct LeadingWagonData {
   /// Pivot to pivot of the coupled pair (two AAR type E couplers, about 0.85 m from pivot to
   /// pulling face each) [m]: the locomotive's end is its coupler point, the wagon's its pivot.
   double draw_bar_length_m = 1.7;
+  /// The draw bar to this wagon is used only when the scenario has a `train.leading_wagon:`
+  /// section; otherwise the coupler acts along the track at the coupler's chainage, as before.
+  bool enabled = false;
 };
 
 }  // namespace locosim

@@ -455,6 +455,8 @@ std::string spatialWithTrainSection(const std::string& section) {
 
 TEST(ScenarioLoader, LeadingWagonIsReadForTheSpatialModelOnly) {
   const Scenario sc = loadScenarioText(spatialWithTrainSection("  leading_wagon: {overhang_m: 3.5}\n"), "wagon.yaml");
+  EXPECT_TRUE(sc.leading_wagon.enabled);
+  EXPECT_FALSE(loadScenario(test::kConfigs + "tangent_spatial.yaml").leading_wagon.enabled);  // absent: along the track
   EXPECT_EQ(sc.leading_wagon.overhang_m, 3.5);
   EXPECT_EQ(sc.leading_wagon.bogie_centre_spacing_m, 10.0);
   EXPECT_EQ(sc.leading_wagon.draw_bar_length_m, 1.7);

@@ -62,7 +62,8 @@ double mean(const std::vector<double>& v) {
 
 TEST(SpatialCoupler, InTheCircleTheBarsYawIsTheChordAndOverhangGeometry) {
   // The heavy-haul curve (R = 300 m, 100 mm cant) shortened, coasting at 65 km/h.
-  const Scenario sc = test::shortenedCurveScenario(kConfigs + "curve_spatial_65kmh.yaml", {40.0, 40.0, 120.0});
+  Scenario sc = test::shortenedCurveScenario(kConfigs + "curve_spatial_65kmh.yaml", {40.0, 40.0, 120.0});
+  sc.leading_wagon.enabled = true;  // as a train.leading_wagon section does
   const MemoryResults r = runInMemory(sc);
   const LocomotiveDescription& d = *sc.locomotive;
   const Point3 coupler = d.coupler().point, origin = d.bodies()[LocomotiveDescription::kCarbody].origin;
@@ -114,6 +115,7 @@ TEST(SpatialCoupler, InASagTheBarsPitchIsTheChordAndOverhangGeometry) {
   // grade; coasting at 40 km/h from 100 m, so that every body and the wagon are in the vertical
   // curve for carbody chainages 145 … 171 m.
   Scenario sc = loadScenario(kConfigs + "tangent_spatial.yaml");
+  sc.leading_wagon.enabled = true;
   const double Rv = 2000.0, g = 0.03;
   TrackDesignParameters p;
   p.segments = {TrackSegment::tangent(400.0)};
@@ -159,6 +161,7 @@ TEST(SpatialCoupler, InASagTheBarsPitchIsTheChordAndOverhangGeometry) {
 
 TEST(SpatialCoupler, OnStraightLevelTrackTheBarPullsAlongTheTrack) {
   Scenario sc = loadScenario(kConfigs + "tangent_spatial.yaml");
+  sc.leading_wagon.enabled = true;
   sc.simulation.duration_s = 4.0;  // notch 8 from 2 s: the tension rises to about 250 kN
   const MemoryResults r = runInMemory(sc);
   const std::vector<double> tension = r.series("/coupler/force"), longitudinal = r.series("/coupler/force_track", 0),

@@ -86,11 +86,11 @@ TEST(SpatialModel, StaticWheelLoadsCarryTheWeightEqually) {
 
 /// Newton's second law for the whole locomotive in the circular curve, along the track's lateral
 /// axis and normal: the rails' forces on the 12 wheels carry the mass times the track-plane
-/// acceleration V²κ·cos φ − g·sin φ (and M·(g·cos φ + V²κ·sin φ) along the normal), with the
-/// draw bar's lateral pull on the locomotive. Steady curving, so the bodies' own accelerations relative to the
+/// acceleration V²κ·cos φ − g·sin φ (and M·(g·cos φ + V²κ·sin φ) along the normal); the coupler
+/// pulls along the tangent. Steady curving, so the bodies' own accelerations relative to the
 /// track are small: checked against 2 % of the lateral and 0.2 % of the vertical force.
 /// The heavy-haul curve's geometry, shortened: 40 m tangent, a 40 m transition to R = 300 m
-/// with 100 mm cant, 220 m of the circle; the run ends with the locomotive in the circle. One
+/// with 100 mm cant, 120 m of the circle; the run ends with the locomotive in the circle. One
 /// run per config, shared by the tests that read it.
 struct ShortenedCurveRun {
   Scenario scenario;
@@ -100,7 +100,7 @@ const ShortenedCurveRun& shortenedCurveRun(const std::string& config) {
   static std::map<std::string, std::unique_ptr<ShortenedCurveRun>> runs;
   std::unique_ptr<ShortenedCurveRun>& run = runs[config];
   if (!run) {
-    Scenario sc = test::shortenedCurveScenario(kConfigs + config, {40.0, 40.0, 220.0});
+    Scenario sc = test::shortenedCurveScenario(kConfigs + config, {40.0, 40.0, 120.0});
     MemoryResults r = runInMemory(sc);
     run = std::make_unique<ShortenedCurveRun>(ShortenedCurveRun{std::move(sc), std::move(r)});
   }
@@ -128,8 +128,7 @@ void expectCurveForceBalance(const std::string& config) {
   const MemoryResults& r = run.results;
   const double mass = sc.locomotive->totalMass_kg();
   const std::vector<double> kappa = r.series("/track/curvature", 0),
-                            cant = r.series("/track/cant", 0), V = r.series("/vehicle/speed"),
-                            coupler_lateral = r.series("/coupler/force_track", 1);
+                            cant = r.series("/track/cant", 0), V = r.series("/vehicle/speed");
   std::vector<std::vector<double>> Y(12), Q(12);
   for (int w = 0; w < 12; ++w) {
     Y[w] = r.series("/wheels/lateral_force", w);
@@ -145,7 +144,7 @@ void expectCurveForceBalance(const std::string& config) {
       Fn += Q[w][i];
     }
     const double phi = std::asin(cant[i] / spacing);
-    lateral += Fl - coupler_lateral[i];  // the draw bar's pull on the locomotive: minus its pull on the train
+    lateral += Fl;
     normal += Fn;
     expected_lateral += mass * (V[i] * V[i] * kappa[i] * std::cos(phi) - kGravity * std::sin(phi));
     expected_normal += mass * (kGravity * std::cos(phi) + V[i] * V[i] * kappa[i] * std::sin(phi));
@@ -173,16 +172,7 @@ TEST(SpatialModel, AboveBalanceSpeedTheRailsCarryTheUnbalancedLateralAcceleratio
 TEST(SpatialModel, InTheCurveTheCouplersWorkIsWhatTheContactsDissipate) {
   const ShortenedCurveRun& run = shortenedCurveRun("curve_spatial_65kmh.yaml");
   const MemoryResults& r = run.results;
-  // Steady: the leading wagon in the circle too, and 3 s later, when the coupler's longitudinal
-  // ringing (the held train against the locomotive, 1.9 Hz, excited as the draw bar's geometry
-  // shortens it in the transition) has died down.
-  const std::vector<double> time = r.series("/time"), wagon_rear = r.series("/leading_wagon/bogie_chainage", 1);
-  double wagon_in = std::nan("");
-  for (std::size_t i = 0; i < time.size() && std::isnan(wagon_in); ++i)
-    if (wagon_rear[i] >= 80.0) wagon_in = time[i];
-  std::vector<std::size_t> rows;
-  for (std::size_t i : rowsInTheCircle(r))
-    if (time[i] >= wagon_in + 3.0) rows.push_back(i);
+  const std::vector<std::size_t> rows = rowsInTheCircle(r);
   ASSERT_GT(rows.size(), 100u);
   const std::vector<double> coupler = r.series("/coupler/force"), V = r.series("/vehicle/speed");
   std::vector<std::vector<double>> creep(12), normal(12);
