@@ -37,6 +37,8 @@ add_executable(locosim_tests
   model/wheel_conditions_test.cpp
   model/spatial_model_test.cpp
   model/track_irregularity_response_test.cpp
+  model/leading_wagon_test.cpp
+  model/spatial_coupler_test.cpp
   model/curve_load_shift_test.cpp
   model/curve_traction_drive_test.cpp
   model/result_signals_test.cpp

@@ -35,9 +35,11 @@ struct SpatialChannels {
       wear, creep_power, normal_power, flange_force, flange;
   int axle_lateral, axle_yaw, axle_roll;
   int rail_left_vertical = -1, rail_right_vertical = -1, rail_left_lateral = -1, rail_right_lateral = -1;
+  int coupler_yaw = -1, coupler_pitch = -1, coupler_wagon_axial = -1, wagon_chainage = -1;
+  int coupler_force_track = -1;  ///< −1: the coupler acts along the track (no train.leading_wagon)
 
   SpatialChannels(ChannelLayout& l, const LocomotiveDescription& d, const std::vector<NamedSpringDamper>& elements,
-                  bool irregular) {
+                  bool irregular, bool draw_bar) {
     const Coordinate body = bodyCoordinate(d);
     const int nb = body.size();
     l.addCoordinate(body);
@@ -97,15 +99,32 @@ struct SpatialChannels {
                       "wheelset yaw relative to the track tangent, + turned to the left (towards +y); in a left curve a "
                       "leading wheelset turned outwards has a negative angle"});
     axle_roll = l.add({"/axles/roll", "axle", kAxles, "rad", "wheelset roll relative to the track, + lifts the left wheel"});
-    if (!irregular) return;  // a perfect track: the file as before
-    rail_left_vertical = l.add({"/track/irregularity/left_vertical", "axle", kAxles, "m",
-                                "left rail's vertical deviation from the designed track at the wheelset's chainage, up positive"});
-    rail_right_vertical = l.add({"/track/irregularity/right_vertical", "axle", kAxles, "m",
-                                 "right rail's vertical deviation from the designed track at the wheelset's chainage, up positive"});
-    rail_left_lateral = l.add({"/track/irregularity/left_lateral", "axle", kAxles, "m",
-                               "left rail's lateral deviation from the designed track at the wheelset's chainage, left positive"});
-    rail_right_lateral = l.add({"/track/irregularity/right_lateral", "axle", kAxles, "m",
-                                "right rail's lateral deviation from the designed track at the wheelset's chainage, left positive"});
+    if (irregular) {  // only with track irregularities: a perfect track's file as before
+      rail_left_vertical = l.add({"/track/irregularity/left_vertical", "axle", kAxles, "m",
+                                  "left rail's vertical deviation from the designed track at the wheelset's chainage, up positive"});
+      rail_right_vertical = l.add({"/track/irregularity/right_vertical", "axle", kAxles, "m",
+                                   "right rail's vertical deviation from the designed track at the wheelset's chainage, up positive"});
+      rail_left_lateral = l.add({"/track/irregularity/left_lateral", "axle", kAxles, "m",
+                                 "left rail's lateral deviation from the designed track at the wheelset's chainage, left positive"});
+      rail_right_lateral = l.add({"/track/irregularity/right_lateral", "axle", kAxles, "m",
+                                  "right rail's lateral deviation from the designed track at the wheelset's chainage, left positive"});
+    }
+    if (!draw_bar) return;  // the coupler along the track: the file as before
+    l.addCoordinate(Coordinate{"track_axis", "axis of the track frame", {}, {"longitudinal", "lateral", "vertical"}});
+    coupler_force_track = l.add({"/coupler/force_track", "track_axis", 3, "N",
+                                 "force of the locomotive on the train through the draw bar, in the track frame at the "
+                                 "locomotive's coupler point: forward, left, up positive (longitudinal = tension)"});
+    coupler_yaw = l.add({"/coupler/angle_yaw", "rad",
+                         "draw bar (wagon pivot to locomotive coupler point) relative to the carbody's x axis, its "
+                         "locomotive end to the left positive"});
+    coupler_pitch = l.add({"/coupler/angle_pitch", "rad",
+                           "draw bar relative to the carbody's x axis, its locomotive end lower positive"});
+    coupler_wagon_axial = l.add({"/coupler/wagon_axial_force", "N",
+                                 "the draw bar's force on the leading wagon along the wagon's axis (on the train "
+                                 "coordinate), forward positive"});
+    l.addCoordinate(Coordinate{"wagon_bogie", "bogie centre of the leading wagon", {}, {"front", "rear"}});
+    wagon_chainage = l.add({"/leading_wagon/bogie_chainage", "wagon_bogie", 2, "m",
+                            "chainage of the leading wagon's bogie centres on the track centreline"});
   }
 };
 
@@ -185,6 +204,8 @@ class SpatialMechanics : public LocomotiveMechanics {
       settings.axle_tables[a] = table;
     }
     settings.irregularity = sc.irregularity;
+    settings.leading_wagon = sc.leading_wagon;
+    leading_wagon_ = sc.leading_wagon;
     force_ = new SpatialForces(d, settings, track_, table_, bodies_, train_, forces_);
     SimTK::Force::Custom force_element(forces_, force_);
 
@@ -271,7 +292,8 @@ class SpatialMechanics : public LocomotiveMechanics {
   }
 
   void declareChannels(ChannelLayout& layout) override {
-    channels_ = std::make_unique<SpatialChannels>(layout, description_, force_->elements(), irregular_);
+    channels_ = std::make_unique<SpatialChannels>(layout, description_, force_->elements(), irregular_,
+                                                  leading_wagon_.enabled);
   }
   void writeAttributes(ResultSink& sink) const override {
     sink.setAttribute("/model", "dimensions", std::string("spatial"));
@@ -302,6 +324,15 @@ class SpatialMechanics : public LocomotiveMechanics {
       row[c.lateral_acceleration + b] = ~body.getBodyOriginAcceleration(state_) * R.y().asVec3();
     }
     c.suspension->write(row, force_->elementReadings());
+    const CouplerReading& bar = force_->coupler();
+    for (int k = 0; k < 3 && c.coupler_force_track >= 0; ++k) row[c.coupler_force_track + k] = bar.force_track[k];
+    if (c.coupler_force_track >= 0) {
+      row[c.coupler_yaw] = bar.yaw_rad;
+      row[c.coupler_pitch] = bar.pitch_rad;
+      row[c.coupler_wagon_axial] = bar.wagon_axial_force_N;
+      row[c.wagon_chainage] = bar.wagon.front_bogie_chainage_m;
+      row[c.wagon_chainage + 1] = bar.wagon.rear_bogie_chainage_m;
+    }
     for (int a = 0; a < kAxles; ++a) {
       const WheelsetContactResult& ws = force_->wheelsetContacts()[a];
       row[c.axle_lateral + a] = ws.lateral_displacement_m;
@@ -357,6 +388,7 @@ class SpatialMechanics : public LocomotiveMechanics {
   bool irregular_ = false;  // the rails deviate from the designed track
   mutable std::array<TrackFollower, kBodies> followers_;
   std::unique_ptr<SpatialChannels> channels_;
+  LeadingWagonData leading_wagon_;
 };
 
 }  // namespace
