@@ -1,10 +1,8 @@
-# The 3-D full Co-Co model through the heavy-haul curve under full power on WET rail: 30 km/h
-# held, notch 8 from 2 s (power limit 348 kN, above the wet adhesion limit), so the slip
-# controllers hold every axle at its creep target (0.15, SPEC Table 6.2's wet optimum) and the
-# tractive effort is the most slip control gets out of the rail in the curve. Its straight-track
-# twin is configs/tangent_spatial_notch8_wet.yaml. Otherwise as configs/curve_spatial_notch8.yaml.
-# Its own drive is ac_torque_source; it carries the induction_drive and dc_drive data too, so that
-# `locosim compare` runs it under every drive x control configuration (docs/config.md, "Comparisons").
+# configs/curve_spatial_notch8_wet.yaml with the coupler as a 3-D draw bar to the leading wagon
+# (train.leading_wagon; docs/model.md, "Spatial model: the coupler"): 30 km/h held, wet, notch 8,
+# started at 160 m so that every body and the wagon are in the R = 300 m circle from about 15 s
+# to the end (36 s). Compare its /coupler/force_track and the axle-6 wheels with the along-track
+# coupler by removing the leading_wagon section.
 # Every key is documented in docs/config.md. Units are in the key names.
 description: "Heavy-haul curve, 3-D model: 30 km/h held, notch 8, PI slip control per axle, wet (full Co-Co model)"
 model: locomotive
@@ -49,6 +47,10 @@ train:                         # one locomotive + 30 coal wagons (SPEC.md §6)
   resistance: modified_davis   # modified_davis | none
   grade_permille: 0.0          # must be 0 with a track: its vertical_profile carries the gradient
   locomotive_resistance: none  # the coupler force then shows the curving resistance
+  leading_wagon:               # the first wagon, on the track; every key optional (these are the defaults)
+    bogie_centre_spacing_m: 10.0
+    overhang_m: 2.0            # front bogie centre to the coupler pivot [m]
+    draw_bar_length_m: 1.7     # locomotive coupler point to the wagon's pivot [m]
 
 power_plant:                   # SPEC.md §3, §6
   max_tractive_effort_N: 600000        # TE_max [N]
