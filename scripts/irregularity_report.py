@@ -31,6 +31,7 @@ import numpy as np  # noqa: E402
 from scipy.signal import welch  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from locosim_plotting import save_atomically  # noqa: E402
 from plot_irregularity_psd import target  # noqa: E402
 
 FRONT_WHEELSET_BODY = 3  # /track/chainage is per body: carbody, two bogies, then the wheelsets
@@ -127,9 +128,7 @@ def main(argv=None):
     ax.legend(fontsize=8)
     fig.tight_layout()
     out = args.output or os.path.splitext(args.irregular)[0] + "_report.png"
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
+    save_atomically(fig, out)
     print(out)
     return 0
 

@@ -17,11 +17,13 @@ import argparse
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from locosim_plotting import save_atomically  # noqa: E402
 
 TABLE_COLUMNS = ("y_mm", "delta_r_mm", "side", "point", "wheel_y_mm", "rail_y_mm",
                  "contact_angle_deg")
@@ -92,9 +94,7 @@ def main():
         a.grid(True, alpha=0.3)
     fig.tight_layout()
     out = args.output
-    tmp = out + ".partial.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
+    save_atomically(fig, out)
     print(out)
     return 0
 

@@ -36,6 +36,19 @@ SupervisorInputs inputs(double t, double radar, bool valid, const std::array<dou
   return in;
 }
 
+/// What the axle controllers see behind the supervisor's decision: its ground speed and slip
+/// signal, a reference torque of 50 kN·m and a creep target of 0.1 on every axle.
+ControlInputs controllerInputs(const SupervisorDecision& d, const std::array<double, 6>& wheel_speed_m_s) {
+  ControlInputs in;
+  in.ground_speed_m_s = d.ground_speed_m_s;
+  in.use_slip_signal = d.use_slip_signal;
+  in.slip_signal = d.slip_signal;
+  in.reference_torque_Nm = 50000.0;
+  in.creep_target.fill(0.1);
+  for (int a = 0; a < 6; ++a) in.wheel_speed_m_s[a] = wheel_speed_m_s[a];
+  return in;
+}
+
 TEST(TractionSupervisor, StartsInStartingAndSwitchesToCreepAtTheStartingSpeedWithHysteresis) {
   SupervisorSettings settings;  // 5 km/h, hysteresis 1 km/h
   TractionSupervisor s(settings, kT);
@@ -141,14 +154,7 @@ double firstReductionOfASlippingAxle(const SupervisorSettings& settings, double 
     if (t >= t_slip) v[4] += 6.0 * (t - t_slip);
     const SupervisorDecision& d = s.update(inputs(t, 0.0, false, v, 0.15));
     EXPECT_NE(d.strategy, ControlStrategy::Creep);
-    ControlInputs in;
-    in.ground_speed_m_s = d.ground_speed_m_s;
-    in.use_slip_signal = d.use_slip_signal;
-    in.slip_signal = d.slip_signal;
-    in.reference_torque_Nm = 50000.0;
-    in.creep_target.fill(0.1);
-    for (int a = 0; a < 6; ++a) in.wheel_speed_m_s[a] = v[a];
-    control->update(in, out);
+    control->update(controllerInputs(d, v), out);
     for (int a : {0, 1, 2, 3, 5})
       if (out.reduction_Nm[a] != 0.0) others_untouched = false;
     if (out.reduction_Nm[4] < 0.0) return t;
@@ -172,14 +178,7 @@ TEST(TractionSupervisor, StartingStrategyReducesTheTorqueOfAnAxleAcceleratingBey
     v[2] = 1.0 * t;
     const SupervisorDecision& d = s.update(inputs(t, 0.0, false, v, 0.15));
     ASSERT_EQ(d.strategy, ControlStrategy::Starting);
-    ControlInputs in;
-    in.ground_speed_m_s = d.ground_speed_m_s;
-    in.use_slip_signal = d.use_slip_signal;
-    in.slip_signal = d.slip_signal;
-    in.reference_torque_Nm = 50000.0;
-    in.creep_target.fill(0.1);
-    for (int a = 0; a < 6; ++a) in.wheel_speed_m_s[a] = v[a];
-    control->update(in, out);
+    control->update(controllerInputs(d, v), out);
     if (std::isnan(first_reduction) && out.reduction_Nm[2] < 0.0) first_reduction = t;
     for (int a : {0, 1, 3, 4, 5})
       if (out.reduction_Nm[a] != 0.0) others_untouched = false;
