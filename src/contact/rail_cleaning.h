@@ -70,7 +70,8 @@ class RailSurfaceConditions {
   /// both rails: the wheels of one axle sit at one position) at time `time_s`, running with
   /// `velocity_m_s` along +position (its sign gives the direction; at rest the last one holds).
   void update(double time_s, const std::vector<double>& positions, double velocity_m_s);
-  /// The Polach parameters of wheel `index` along the rail whose scheduled condition is `condition`.
+  /// The Polach parameters of wheel `index` along the rail whose scheduled condition is `condition`
+  /// (the condition's own while neither cleaning nor sanding is on; the levels are then 0).
   PolachFriction friction(int index, int condition) const;
   double cleaningLevel(int index) const { return cleaning_[index]; }
   double sandLevel(int index) const { return sand_[index]; }

@@ -90,7 +90,7 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
       const double slip_velocity = wheel_speed - ground_speed;
       const double creep = estimateCreep(wheel_speed, ground_speed, settings_.creep_speed_floor_m_s);
       const int condition = settings_.friction_schedule.conditionAt(t, centre[0]);
-      const PolachFriction friction = surface_.active() ? surface_.friction(axle, condition) : settings_.friction[condition];
+      const PolachFriction friction = surface_.friction(axle, condition);
       const double F = polachCreepForce(Q, creep, slip_velocity, settings_.patch, friction);
       // Local creep slope for the step-size guard (one extra evaluation per wheel).
       const double ds = 1e-4 + 1e-3 * std::fabs(creep);
@@ -98,8 +98,8 @@ void LocomotiveForces::calcForce(const SimTK::State& state, SimTK::Vector_<Spati
                                                                                        settings_.creep_speed_floor_m_s),
                                          settings_.patch, friction);
       wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, std::fabs(F2 - F) / ds, condition,
-                                    friction.mu_static, surface_.active() ? surface_.cleaningLevel(axle) : 0.0,
-                                    surface_.active() ? surface_.sandLevel(axle) : 0.0};
+                                    friction.mu_static, surface_.cleaningLevel(axle),
+                                    surface_.sandLevel(axle)};
       // Force at the contact point below the wheel centre = force at the centre + moment.
       addForceAt(forces, index, r, Vec3(F, 0, Q));
       forces[index][0] += Vec3(0, -radius * F, 0);

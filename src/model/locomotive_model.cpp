@@ -120,7 +120,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   }
   std::optional<TractionSupervisor> supervisor;
   if (sc.control.supervisor.enabled) supervisor.emplace(sc.control.supervisor, sim.controlPeriod_s());
-  const double train_mass_kg = d.totalMass_kg() + sc.train.wagons * sc.train.wagon_mass_kg;
+  const double train_mass_kg = sc.train.totalMass_kg();  // the loader sets the locomotive's from its model file
   std::vector<double> true_omega(kAxles, 0.0);
   const SensedSpeeds* sensed = nullptr;
   double control_ground_speed = 0.0;

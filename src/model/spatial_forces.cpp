@@ -17,6 +17,44 @@ namespace locosim {
 using SimTK::SpatialVec;
 using SimTK::Vec3;
 
+namespace {
+
+/// The rails' deviations and their slopes along the chainage, as the contact reads them.
+RailDeviation railDeviation(const RailIrregularity& deviation, const RailIrregularity& slope) {
+  RailDeviation d;
+  d.lateral_m = {deviation.left_lateral_m, deviation.right_lateral_m};
+  d.vertical_m = {deviation.left_vertical_m, deviation.right_vertical_m};
+  d.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};
+  d.vertical_slope = {slope.left_vertical_m, slope.right_vertical_m};
+  return d;
+}
+
+/// The pair of rails as the contact sees it on irregular track: the designed `frame` moved by
+/// the mean alignment and vertical profile and rolled by the cross-level about the tangent (so
+/// the rails' heads roll with it, as a designed cant would; `contact_spacing_m` between the
+/// rails' contact points), the gauge left as each rail's own lateral displacement relative to
+/// the moved pair, written into `residual` (docs/track_irregularities.md, "In the spatial contact").
+TrackFrame irregularRailPair(const TrackFrame& frame, const RailIrregularity& deviation, const RailIrregularity& slope,
+                             double contact_spacing_m, RailDeviation& residual) {
+  const double e = contact_spacing_m;
+  const double lateral = 0.5 * (deviation.left_lateral_m + deviation.right_lateral_m);
+  const double vertical = 0.5 * (deviation.left_vertical_m + deviation.right_vertical_m);
+  const double roll = std::asin(std::clamp((deviation.left_vertical_m - deviation.right_vertical_m) / e, -1.0, 1.0));
+  const double roll_slope = (slope.left_vertical_m - slope.right_vertical_m) / (e * std::cos(roll));
+  TrackFrame rails = frame;
+  rails.position = frame.position + frame.rotation * Eigen::Vector3d(0.0, lateral, vertical);
+  rails.rotation = frame.rotation * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  rails.angular_rate_per_m = frame.angular_rate_per_m + roll_slope * frame.tangent();
+  residual.lateral_m = {deviation.left_lateral_m - lateral, deviation.right_lateral_m - lateral};
+  residual.vertical_m = {0.0, 0.0};
+  residual.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};  // the moved origin's rate and the gauge's
+  const double mean_vertical_slope = 0.5 * (slope.left_vertical_m + slope.right_vertical_m);
+  residual.vertical_slope = {mean_vertical_slope, mean_vertical_slope};
+  return rails;
+}
+
+}  // namespace
+
 SpatialForces::SpatialForces(const LocomotiveDescription& description, SpatialForceSettings settings,
                              std::shared_ptr<const TrackDesign> track, std::shared_ptr<const WheelsetContactTable> table,
                              std::vector<SimTK::MobilizedBody> bodies, SimTK::MobilizedBody train,
@@ -83,22 +121,21 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
   const SimTK::Vector& torque =
       SimTK::Value<SimTK::Vector>::downcast(subsystem_.getDiscreteVariable(state, drive_state_)).get();
   const double floor = settings_.contact.creep_speed_floor_m_s;
+  // Each wheelset's place on the track, once per evaluation.
+  std::array<const TrackFrame*, kAxles> frames{};
+  for (int axle = 0; axle < kAxles; ++axle)
+    frames[axle] = &followers_[axle].follow(X[LocomotiveDescription::wheelsetBody(axle)].p());
   if (surface_.active()) {  // cleaning and sand levels from the wheelsets' chainages and the direction of travel
-    for (int axle = 0; axle < kAxles; ++axle) {
-      const int body = LocomotiveDescription::wheelsetBody(axle);
-      followers_[axle].follow(X[body].p());
-      axle_position_[axle] = followers_[axle].chainage_m();
-    }
-    const int lead = LocomotiveDescription::wheelsetBody(0);
-    surface_.update(t, axle_position_, ~v[lead] * toSimTK(followers_[0].follow(X[lead].p()).tangent()));
+    for (int axle = 0; axle < kAxles; ++axle) axle_position_[axle] = followers_[axle].chainage_m();
+    surface_.update(t, axle_position_, ~v[LocomotiveDescription::wheelsetBody(0)] * toSimTK(frames[0]->tangent()));
   }
   for (int axle = 0; axle < kAxles; ++axle) {
     const int body = LocomotiveDescription::wheelsetBody(axle);
     const SimTK::MobilizedBodyIndex index = bodies_[body].getMobilizedBodyIndex();
-    const TrackFrame& frame = followers_[axle].follow(X[body].p());
+    const TrackFrame& frame = *frames[axle];
     const double position = followers_[axle].chainage_m() - settings_.friction_position_offset_m;
     const int condition = settings_.friction_schedule.conditionAt(t, position);
-    const PolachFriction friction = surface_.active() ? surface_.friction(axle, condition) : settings_.friction[condition];
+    const PolachFriction friction = surface_.friction(axle, condition);
     const WheelsetMotion motion{X[body].p(), X[body].R(), v[body], w[body]};
     WheelsetContactResult& c = contacts_[axle];
     const RailDeviation* rails = nullptr;
@@ -109,31 +146,9 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
         // Once per wheelset: the rails' deviations and slopes at its chainage (Hermite).
         RailIrregularity deviation, slope;
         settings_.irregularity->railsWithSlopes(followers_[axle].chainage_m(), deviation, slope);
-        RailDeviation& d = rail_deviations_[axle];
-        d.lateral_m = {deviation.left_lateral_m, deviation.right_lateral_m};
-        d.vertical_m = {deviation.left_vertical_m, deviation.right_vertical_m};
-        d.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};
-        d.vertical_slope = {slope.left_vertical_m, slope.right_vertical_m};
-        // The pair of rails as the contact sees it: the designed frame moved by the mean
-        // alignment and vertical profile and rolled by the cross-level about the tangent (so
-        // the rails' heads roll with it, as a designed cant would), the gauge left as each
-        // rail's own lateral displacement (docs/track_irregularities.md, "In the spatial contact").
-        const double e = track_->parameters().contact_spacing_m;
-        const double lateral = 0.5 * (deviation.left_lateral_m + deviation.right_lateral_m);
-        const double vertical = 0.5 * (deviation.left_vertical_m + deviation.right_vertical_m);
-        const double roll = std::asin(std::clamp((deviation.left_vertical_m - deviation.right_vertical_m) / e, -1.0, 1.0));
-        const double roll_slope = (slope.left_vertical_m - slope.right_vertical_m) / (e * std::cos(roll));
-        rail_frame = frame;
-        rail_frame.position = frame.position + frame.rotation * Eigen::Vector3d(0.0, lateral, vertical);
-        rail_frame.rotation = frame.rotation * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
-        rail_frame.angular_rate_per_m = frame.angular_rate_per_m + roll_slope * frame.tangent();
-        RailDeviation& r = residual_[axle];
-        r.lateral_m = {deviation.left_lateral_m - lateral, deviation.right_lateral_m - lateral};
-        r.vertical_m = {0.0, 0.0};
-        r.lateral_slope = {slope.left_lateral_m, slope.right_lateral_m};  // the moved origin's rate and the gauge's
-        r.vertical_slope = {0.5 * (slope.left_vertical_m + slope.right_vertical_m),
-                            0.5 * (slope.left_vertical_m + slope.right_vertical_m)};
-        rails = &r;
+        rail_deviations_[axle] = railDeviation(deviation, slope);
+        rail_frame = irregularRailPair(frame, deviation, slope, track_->parameters().contact_spacing_m, residual_[axle]);
+        rails = &residual_[axle];
       }
       c = wheelsetRailContact(motion, rails ? rail_frame : frame, table, contact_settings_[axle], {friction, friction},
                               rails);
@@ -160,8 +175,8 @@ void SpatialForces::calcForce(const SimTK::State& state, SimTK::Vector_<SpatialV
       const double F2 = polachCreepForce(wheel.Q_N, creep + ds, (creep + ds) * V, patch, friction);
       wheels_[2 * axle + side] =
           WheelContact{wheel.Q_N, creep, creep * V, wheel.longitudinal_N, ground_speed, std::fabs(F2 - F1) / ds, condition,
-                       friction.mu_static, surface_.active() ? surface_.cleaningLevel(axle) : 0.0,
-                       surface_.active() ? surface_.sandLevel(axle) : 0.0};
+                       friction.mu_static, surface_.cleaningLevel(axle),
+                       surface_.sandLevel(axle)};
     }
     // Motor torque about the axle; reaction through the nose (or the frame) on the bogie.
     const double T = torque[axle];
