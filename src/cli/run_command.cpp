@@ -35,6 +35,7 @@ namespace {
 
 struct RunOptions {
   std::string config;
+  std::vector<std::string> set;  // KEY=VALUE replacements of config values
   std::string output;
   CLI::Option* output_option = nullptr;
   double max_output_gb = kDefaultMaxOutputGb;
@@ -55,7 +56,14 @@ std::string plotPath(const std::string& output) {
 int runCommand(const RunOptions& options) {
   Scenario scenario;
   try {
-    scenario = loadScenario(options.config);
+    std::vector<ConfigOverride> overrides;
+    for (const std::string& item : options.set) {
+      const std::size_t eq = item.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw ConfigError("--set '" + item + "': expected KEY=VALUE, e.g. --set simulation.integrator=heun");
+      overrides.push_back({item.substr(0, eq), item.substr(eq + 1)});
+    }
+    scenario = loadScenario(options.config, overrides);
   } catch (const ConfigError& e) {
     std::cerr << "locosim: error: " << e.what() << "\n";
     return 2;
@@ -125,6 +133,9 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                   "refuse a run whose results would exceed this size [GB] (default " +
                       ConfigNode::numberText(kDefaultMaxOutputGb) + ")")
       ->check(CLI::PositiveNumber);
+  run->add_option("--set", options->set,
+                  "KEY=VALUE: replace a config value before the run, KEY a dotted path, VALUE YAML "
+                  "(e.g. --set simulation.integrator=semi_implicit_euler); repeatable; recorded in the resolved config");
   run->add_flag("-q,--quiet", options->quiet, "no progress bar (it is also off when stderr is not a terminal)");
   run->add_flag("!--no-plot", options->plot,
                 "do not draw the overview figure (default: FILE.png next to the result, by scripts/plot_results.py)");

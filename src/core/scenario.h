@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/input_file.h"
+#include "core/integrator_choice.h"
 #include "core/output_settings.h"
 #include "core/units.h"
 
@@ -42,6 +43,10 @@ struct SimulationSettings {
   int control_every_steps = 1;       ///< control period = control_every_steps·step_s
   double creep_speed_floor_m_s = 0.5;///< creep = w / max(|V|, floor) [m/s]
   double max_creep = 2.0;            ///< |creep| above this stops the run (runaway wheel spin) [-]
+  /// The full model's integration scheme (core/integrator_choice.h); the single wheelset uses Heun.
+  IntegratorChoice integrator = IntegratorChoice::Heun;
+  /// Relative accuracy Simbody's error-controlled integrators (rk_merson, semi_explicit_euler2) keep [-].
+  double integrator_accuracy = 1e-3;
   double controlPeriod_s() const { return control_every_steps * step_s; }
 };
 

@@ -169,8 +169,38 @@ std::string ConfigNode::readInputFile(const std::string& path, const std::string
   return text;
 }
 
-ConfigNode ConfigNode::loadFile(const std::string& path) {
-  return loadText(readInputFile(path, "config file", kMaxFileBytes), path);
+ConfigNode ConfigNode::loadFile(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+  ConfigNode root = loadText(readInputFile(path, "config file", kMaxFileBytes), path);
+  for (const ConfigOverride& o : overrides) {
+    const std::string what = path + ": --set " + o.key + "=" + o.value;
+    YAML::Node value;
+    try {
+      value = YAML::Load(o.value);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(what + ": the value is not valid YAML: " + e.msg);
+    }
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = o.key.find('.', start);
+      parts.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    YAML::Node node = root.document_->root;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (parts[i].empty()) throw ConfigError(what + ": expected a key path of names joined by '.', e.g. simulation.step_s");
+      if (!node.IsMap())
+        throw ConfigError(what + ": '" + parts[i - 1] + "' is " + oneLine(node) +
+                          ", not a section of keys");
+      if (i + 1 == parts.size()) {
+        node[parts[i]] = value;
+      } else {
+        if (!node[parts[i]].IsDefined()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+        node.reset(node[parts[i]]);
+      }
+    }
+  }
+  return root;
 }
 
 const std::string& ConfigNode::fileName() const { return document_->file; }

@@ -35,11 +35,19 @@ struct NumberRule {
   std::string describe() const;  ///< "a number > 0 [m]"
 };
 
+/// One command-line replacement of a config value: `key` a dotted path ("simulation.step_s"),
+/// `value` YAML text ("0.000125", "[1, 2]").
+struct ConfigOverride {
+  std::string key, value;
+};
+
 class ConfigNode {
  public:
   /// Parses `path`; a missing file, a path that is not a regular file, a file over
   /// kMaxFileBytes, a YAML syntax error, a second document or a duplicate key is a ConfigError.
-  static ConfigNode loadFile(const std::string& path);
+  /// Each of `overrides` then replaces (or adds) its key before anything is read; a path through
+  /// a value that is not a mapping, or a value that is not YAML, is a ConfigError naming it.
+  static ConfigNode loadFile(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
   /// Parses YAML text (for tests); `name` stands in for the file name in messages.
   static ConfigNode loadText(const std::string& text, const std::string& name);
   /// Reads a whole input file (`kind` names it in messages, e.g. "config file", "URDF file"),

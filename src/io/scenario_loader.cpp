@@ -47,6 +47,8 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   sim.control_every_steps = static_cast<int>(std::lround(ratio));
   sim.creep_speed_floor_m_s = node.number("creep_speed_floor_m_s", 0.5, NumberRule::above(0.0, 10.0, "m/s"));
   sim.max_creep = node.number("max_creep", 2.0, NumberRule::above(0.0, 1e3, "1"));
+  sim.integrator = integratorFromName(node.choice("integrator", "heun", integratorNames()));
+  sim.integrator_accuracy = node.number("integrator_accuracy", 1e-3, NumberRule::between(1e-12, 0.1, "1"));
 }
 
 /// The `output:` section (optional: every key has a default, recorded in the resolved config).
@@ -436,6 +438,9 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
     readLocomotiveModel(root.child("locomotive_model"), sc);
   } else {
     readLocomotive(root.child("locomotive"), sc);
+    if (sc.simulation.integrator != IntegratorChoice::Heun)
+      root.child("simulation").fail("integrator", std::string("'") + integratorName(sc.simulation.integrator) +
+                                                      "' is for model: locomotive; the single wheelset is integrated by heun");
   }
   readTrain(root.child("train"), sc);
   readSpatialSections(root, sc);
@@ -463,8 +468,8 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
 
 }  // namespace
 
-Scenario loadScenario(const std::string& path) {
-  return loadFrom(ConfigNode::loadFile(path), std::filesystem::path(path).stem().string());
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+  return loadFrom(ConfigNode::loadFile(path, overrides), std::filesystem::path(path).stem().string());
 }
 
 Scenario loadScenarioText(const std::string& text, const std::string& name) {

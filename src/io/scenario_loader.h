@@ -6,13 +6,16 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/scenario.h"
+#include "io/config_node.h"
 
 namespace locosim {
 
-/// Loads and validates `path`. Throws ConfigError.
-Scenario loadScenario(const std::string& path);
+/// Loads and validates `path`, with `overrides` (command-line `--set key=value`) replacing its
+/// values first. Throws ConfigError.
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
 /// Same, from YAML text; `name` stands for the file in messages and for the scenario name.
 Scenario loadScenarioText(const std::string& text, const std::string& name);
 

@@ -37,8 +37,9 @@ class LocomotiveMechanics {
   virtual SimTK::MultibodySystem& system() = 0;
   /// The state the run loop integrates (q, u of every body and of the trailing train).
   virtual SimTK::State& state() = 0;
-  /// Puts the motor torques and the controller state into the state (before a realisation).
-  virtual void storeDriveState(const AxleTorques& torque, const ControllerState& controller_state) = 0;
+  /// Puts the motor torques and the controller state into `state` (before a realisation): the
+  /// run loop's state() or an integrator's copy of it.
+  virtual void storeDriveState(SimTK::State& state, const AxleTorques& torque, const ControllerState& controller_state) = 0;
   /// The trailing train's coordinate and speed in q and u, and its coordinate at t = 0: the
   /// run loop holds them at the scenario speed in constant-speed runs.
   virtual int trainQIndex() const = 0;

@@ -177,7 +177,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       state.updQ()[train_q] = train_x0 + V0 * t;
       state.updU()[train_u] = V0;
     }
-    mechanics->storeDriveState(applied, controller_state);
+    mechanics->storeDriveState(state, applied, controller_state);
     system.realize(state, SimTK::Stage::Acceleration);
     qdot = state.getQDot();
     udot = state.getUDot();
@@ -307,6 +307,57 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     state.setTime(t + hs);
     mechanics->finishStep();
   };
+  // Symplectic (semi-implicit) Euler: u from the start-of-step accelerations, q from the new u
+  // through N(q) at the start (the state is realised there, so multiplyByN needs no realisation).
+  const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+  auto semiImplicitEuler = [&](double t, double hs, const std::array<double, kAxles>& Ta, bool first_already_evaluated) {
+    q0 = state.getQ();
+    u0 = state.getU();
+    if (!first_already_evaluated) {
+      applied = Ta;
+      evaluate(t, q0, u0, qdot0, udot0);
+    }
+    u_pred = u0 + hs * udot0;
+    matter.multiplyByN(state, false, u_pred, qdot1);
+    if (constant_speed) qdot1[train_q] = V0;
+    state.updQ() = q0 + hs * qdot1;
+    state.updU() = u_pred;
+    state.setTime(t + hs);
+    mechanics->finishStep();
+  };
+  // Simbody's own error-controlled integrators, stepping from one fixed step to the next with the
+  // drive torque held at the step's mean (they cannot see a torque ramp inside the step).
+  std::unique_ptr<SimTK::Integrator> simbody_integrator;
+  if (sim.integrator == IntegratorChoice::RungeKuttaMerson)
+    simbody_integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+  else if (sim.integrator == IntegratorChoice::SemiExplicitEuler2)
+    simbody_integrator = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
+  if (simbody_integrator) {
+    simbody_integrator->setAccuracy(sim.integrator_accuracy);
+    simbody_integrator->setMaximumStepSize(h);
+    simbody_integrator->setAllowInterpolation(false);
+    simbody_integrator->initialize(state);
+  }
+  auto simbodyStep = [&](double t, const std::array<double, kAxles>& Ta, const std::array<double, kAxles>& Tb) {
+    const int simbody_steps_before = simbody_integrator->getNumStepsTaken();
+    SimTK::State& advanced = simbody_integrator->updAdvancedState();
+    for (int a = 0; a < kAxles; ++a) applied[a] = 0.5 * (Ta[a] + Tb[a]);
+    mechanics->storeDriveState(advanced, applied, controller_state);
+    simbody_integrator->reinitialize(SimTK::Stage::Dynamics, false);
+    // stepTo returns at the start of the interval after a reinitialisation, then at t + h.
+    for (int call = 0; simbody_integrator->getTime() < t + 0.5 * h; ++call) {
+      const SimTK::Integrator::SuccessfulStepStatus status = simbody_integrator->stepTo(t + h);
+      if (status == SimTK::Integrator::EndOfSimulation || call > 3)
+        throw SimulationError("integrator " + std::string(integratorName(sim.integrator)) + " did not reach t = " +
+                              messageNumber(t + h) + " s (it stopped at " + messageNumber(simbody_integrator->getTime()) +
+                              " s: " + SimTK::Integrator::getSuccessfulStepStatusString(status) + ")");
+    }
+    substeps = simbody_integrator->getNumStepsTaken() - simbody_steps_before;
+    state.updQ() = simbody_integrator->getState().getQ();
+    state.updU() = simbody_integrator->getState().getU();
+    state.setTime(t + h);
+    mechanics->finishStep();
+  };
 
   for (long long n = 0; n <= steps; ++n) {
     const double t = n * h;
@@ -375,12 +426,19 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     for (int a = 0; a < kAxles; ++a) omega[a] = axleSpin(a);
     drive->advance(group_command.data(), omega.data(), h);
     for (int a = 0; a < kAxles; ++a) torque_end[a] = drive->axleTorque_Nm(a);
-    const double hs = h / substeps;
-    std::array<double, kAxles> Ta = torque_start, Tb{};
-    for (int j = 0; j < substeps; ++j) {
-      for (int a = 0; a < kAxles; ++a) Tb[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
-      heun(t + j * hs, hs, Ta, Tb, j == 0);
-      Ta = Tb;
+    if (simbody_integrator) {  // its own step control in place of the low-speed guard
+      simbodyStep(t, torque_start, torque_end);
+    } else {
+      const double hs = h / substeps;
+      std::array<double, kAxles> Ta = torque_start, Tb{};
+      for (int j = 0; j < substeps; ++j) {
+        for (int a = 0; a < kAxles; ++a) Tb[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
+        if (sim.integrator == IntegratorChoice::SemiImplicitEuler)
+          semiImplicitEuler(t + j * hs, hs, Ta, j == 0);
+        else
+          heun(t + j * hs, hs, Ta, Tb, j == 0);
+        Ta = Tb;
+      }
     }
     if (n % progress_every == 0) {
       if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))

@@ -81,6 +81,10 @@ class PlanarMechanics : public LocomotiveMechanics {
                                           SimTK::Body::Rigid(SimTK::MassProperties(std::max(wagons_mass_, 1000.0), Vec3(0),
                                                                                    SimTK::UnitInertia(1.0))),
                                           SimTK::Transform());
+    // Simbody's own integrators cannot have the run loop hold the trailing train at the scenario
+    // speed inside their steps: the hold is a prescribed motion then (same trajectory).
+    if (sc.motion == MotionMode::ConstantSpeed && isSimbodyIntegrator(sc.simulation.integrator))
+      SimTK::Motion::Steady(train_, sc.initial_speed_m_s);
     train_.setDefaultQ(d.coupler().point.x);
 
     LocomotiveForceSettings settings;
@@ -108,8 +112,8 @@ class PlanarMechanics : public LocomotiveMechanics {
 
   SimTK::MultibodySystem& system() override { return system_; }
   SimTK::State& state() override { return state_; }
-  void storeDriveState(const AxleTorques& torque, const ControllerState& controller_state) override {
-    contact_->storeDriveState(state_, torque, controller_state);
+  void storeDriveState(SimTK::State& state, const AxleTorques& torque, const ControllerState& controller_state) override {
+    contact_->storeDriveState(state, torque, controller_state);
   }
   int trainQIndex() const override { return train_.getFirstQIndex(state_); }
   int trainUIndex() const override { return train_.getFirstUIndex(state_); }

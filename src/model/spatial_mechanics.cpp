@@ -173,6 +173,10 @@ class SpatialMechanics : public LocomotiveMechanics {
                                           SimTK::Body::Rigid(SimTK::MassProperties(std::max(wagons_mass_, 1000.0), Vec3(0),
                                                                                    SimTK::UnitInertia(1.0))),
                                           SimTK::Transform());
+    // Simbody's own integrators cannot have the run loop hold the trailing train at the scenario
+    // speed inside their steps: the hold is a prescribed motion then (same trajectory).
+    if (sc.motion == MotionMode::ConstantSpeed && isSimbodyIntegrator(sc.simulation.integrator))
+      SimTK::Motion::Steady(train_, sc.initial_speed_m_s);
 
     SpatialForceSettings settings;
     for (int i = 0; i < sc.friction.size(); ++i) settings.friction.push_back(sc.friction.get(i).parameters);
@@ -237,8 +241,8 @@ class SpatialMechanics : public LocomotiveMechanics {
 
   SimTK::MultibodySystem& system() override { return system_; }
   SimTK::State& state() override { return state_; }
-  void storeDriveState(const AxleTorques& torque, const ControllerState& controller_state) override {
-    force_->storeDriveState(state_, torque, controller_state);
+  void storeDriveState(SimTK::State& state, const AxleTorques& torque, const ControllerState& controller_state) override {
+    force_->storeDriveState(state, torque, controller_state);
   }
   int trainQIndex() const override { return train_.getFirstQIndex(state_); }
   int trainUIndex() const override { return train_.getFirstUIndex(state_); }
