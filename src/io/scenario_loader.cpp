@@ -47,7 +47,10 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   sim.control_every_steps = static_cast<int>(std::lround(ratio));
   sim.creep_speed_floor_m_s = node.number("creep_speed_floor_m_s", 0.5, NumberRule::above(0.0, 10.0, "m/s"));
   sim.max_creep = node.number("max_creep", 2.0, NumberRule::above(0.0, 1e3, "1"));
-  sim.integrator = integratorFromName(node.choice("integrator", "heun", integratorNames()));
+  // The full model's default is the scheme chosen by measurement (docs/performance.md); the
+  // single wheelset has Heun alone.
+  const std::string default_integrator = sc.model == "locomotive" ? "semi_implicit_euler" : "heun";
+  sim.integrator = integratorFromName(node.choice("integrator", default_integrator, integratorNames()));
   sim.integrator_accuracy = node.number("integrator_accuracy", 1e-3, NumberRule::between(1e-12, 0.1, "1"));
 }
 

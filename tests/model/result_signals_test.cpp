@@ -107,9 +107,25 @@ TEST(ResultSignals, LocomotiveRailEnergyIsTractiveEffortTimesDistanceAtConstantS
   }
 }
 
-TEST(ResultSignals, BodyVelocitiesAndAccelerationsIntegrateToThePositionsAndVelocities) {
+/// The increment of a value over rows [from, to] from its recorded rate, by the rule the
+/// integration scheme applies: Heun the trapezoid; semi-implicit Euler u from the rows' start
+/// accelerations (left sums) and q from the new velocities (right sums).
+enum class Quadrature { Trapezoid, Left, Right };
+double increment(const std::vector<double>& t, const std::vector<double>& rate, std::size_t from, std::size_t to,
+                 Quadrature rule) {
+  if (rule == Quadrature::Trapezoid) return trapezoid(t, rate, from, to);
+  double sum = 0.0;
+  for (std::size_t i = from; i < to; ++i) sum += (t[i + 1] - t[i]) * (rule == Quadrature::Left ? rate[i] : rate[i + 1]);
+  return sum;
+}
+
+class BodySignals : public ::testing::TestWithParam<IntegratorChoice> {};
+
+TEST_P(BodySignals, BodyVelocitiesAndAccelerationsIntegrateToThePositionsAndVelocities) {
   Scenario sc = loadScenario(kConfigs + "case2_locomotive.yaml");
   sc.simulation.duration_s = 6.0;
+  sc.simulation.integrator = GetParam();
+  const bool heun = GetParam() == IntegratorChoice::Heun;
   const MemoryResults r = runInMemory(sc);
   const LocomotiveDescription& d = *sc.locomotive;
   const Coordinate* body = r.layout().coordinate("body");
@@ -123,10 +139,13 @@ TEST(ResultSignals, BodyVelocitiesAndAccelerationsIntegrateToThePositionsAndVelo
   EXPECT_EQ(r.series("/bodies/ax", 0), r.series("/vehicle/acceleration"));
   for (int a = 0; a < 6; ++a)
     EXPECT_EQ(r.series("/bodies/pitch_rate", LocomotiveDescription::wheelsetBody(a)), r.series("/axles/omega", a));
-  struct Pair { const char* rate; const char* value; };
-  const Pair pairs[] = {{"/bodies/vx", "/bodies/x"},        {"/bodies/vz", "/bodies/z"},
-                        {"/bodies/pitch_rate", "/bodies/pitch"}, {"/bodies/ax", "/bodies/vx"},
-                        {"/bodies/az", "/bodies/vz"},        {"/bodies/pitch_acceleration", "/bodies/pitch_rate"}};
+  struct Pair { const char* rate; const char* value; Quadrature rule; };
+  const Quadrature position = heun ? Quadrature::Trapezoid : Quadrature::Right;
+  const Quadrature velocity = heun ? Quadrature::Trapezoid : Quadrature::Left;
+  const Pair pairs[] = {{"/bodies/vx", "/bodies/x", position},        {"/bodies/vz", "/bodies/z", position},
+                        {"/bodies/pitch_rate", "/bodies/pitch", position}, {"/bodies/ax", "/bodies/vx", velocity},
+                        {"/bodies/az", "/bodies/vz", velocity},
+                        {"/bodies/pitch_acceleration", "/bodies/pitch_rate", velocity}};
   for (const Pair& p : pairs)
     for (int b = 0; b < 9; ++b) {
       // A wheelset bouncing on its contact spring (1.2 GN/m, ≈ 130 Hz) is resolved by the 1 ms
@@ -141,11 +160,11 @@ TEST(ResultSignals, BodyVelocitiesAndAccelerationsIntegrateToThePositionsAndVelo
         std::vector<double> magnitude(rate.size());
         for (std::size_t i = from; i <= to; ++i) magnitude[i] = std::fabs(rate[i]);
         const double scale = trapezoid(t, magnitude, from, to) + 1e-12;
-        worst = std::max(worst, std::fabs(trapezoid(t, rate, from, to) - (value[to] - value[from])) / scale);
+        worst = std::max(worst, std::fabs(increment(t, rate, from, to, p.rule) - (value[to] - value[from])) / scale);
       }
       if (b == 0 || b == 1 || b == 3)
-        std::printf("[bodies] %s of %s: worst |∫rate − Δvalue|/∫|rate| over 1 s windows %.2e\n", p.rate,
-                    body->labels[b].c_str(), worst);
+        std::printf("[bodies, %s] %s of %s: worst |∫rate − Δvalue|/∫|rate| over 1 s windows %.2e\n",
+                    integratorName(GetParam()), p.rate, body->labels[b].c_str(), worst);
       EXPECT_LT(worst, 2e-3) << p.rate << " of " << body->labels[b];
     }
   // Newton's law for each wheelset, from the recorded forces on it: the wheel loads and creep
@@ -175,6 +194,11 @@ TEST(ResultSignals, BodyVelocitiesAndAccelerationsIntegrateToThePositionsAndVelo
   EXPECT_LT(worst_x, 1e-6);
   EXPECT_LT(worst_z, 1e-6);
 }
+INSTANTIATE_TEST_SUITE_P(ResultSignals, BodySignals,
+                         ::testing::Values(IntegratorChoice::Heun, IntegratorChoice::SemiImplicitEuler),
+                         [](const ::testing::TestParamInfo<IntegratorChoice>& info) {
+                           return std::string(info.param == IntegratorChoice::Heun ? "Heun" : "SemiImplicitEuler");
+                         });
 
 TEST(ResultSignals, SuspensionForcesCarryTheWeightsAndTheTractiveEffort) {
   const Scenario sc = loadScenario(kConfigs + "weight_transfer.yaml");
