@@ -415,7 +415,9 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     for (int a = 0; a < kAxles; ++a) reference_start[a] = plant.referenceTorque();
     captureControllerState();
     checkContact(t);
-    substeps = n == steps ? 1 : substepsNeeded(t);  // for the step starting now
+    // For the step starting now; Simbody's integrators control their own steps (the row then
+    // shows how many internal steps the previous step took).
+    if (!simbody_integrator) substeps = n == steps ? 1 : substepsNeeded(t);
     record(t);
     if (n == steps) break;
     // Advance: the power plant's lag and the drive over the step (the drive sees the axle speeds
