@@ -3,6 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(locosim_bench
   polach_bench.cpp
   scenario_bench.cpp
+  cost_model_bench.cpp
   wheelset_contact_bench.cpp
 )
 target_link_libraries(locosim_bench PRIVATE locosim_lib benchmark::benchmark benchmark::benchmark_main)

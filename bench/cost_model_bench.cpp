@@ -1,0 +1,98 @@
+// locosim — the cost model of a run (docs/performance.md): how a full-model run's cost grows
+// with the integration scheme, the simulated time, the output rate and the model's dimensions.
+// Every benchmark reports `real_time_factor` (simulated seconds per wall second) and
+// `cost_per_step_us` (wall microseconds per integration step).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "core/scenario_runner.h"
+#include "io/hdf5_result_writer.h"
+#include "io/scenario_loader.h"
+
+namespace {
+
+/// A sink that drops the rows: the model alone.
+class DroppingSink : public locosim::ResultSink {
+ public:
+  void begin(const locosim::ChannelLayout&) override {}
+  void appendRow(const double* row) override { benchmark::DoNotOptimize(row); }
+  void setAttribute(const std::string&, const std::string&, const std::string&) override {}
+  void setAttribute(const std::string&, const std::string&, const std::vector<double>&, const std::string&) override {}
+  void commit() override {}
+};
+
+/// Runs `config` with `overrides` (as `locosim run --set`), into an HDF5 file when `hdf5`.
+void runScenarioBenchmark(benchmark::State& state, const std::string& config,
+                          const std::vector<locosim::ConfigOverride>& overrides, bool hdf5) {
+  const locosim::Scenario scenario =
+      locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config, overrides);
+  const std::string output = "/tmp/locosim_cost_bench_" + std::to_string(getpid()) + ".h5";
+  double simulated = 0.0, wall = 0.0;
+  long long steps = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    if (hdf5) {
+      std::remove(output.c_str());
+      locosim::Hdf5ResultWriter writer(output);
+      writer.setOutputSettings(scenario.output);
+      const auto summary = locosim::runScenario(scenario, writer);
+      simulated += summary.statistics.simulated_time_s;
+      steps += summary.statistics.steps;
+    } else {
+      DroppingSink sink;
+      const auto summary = locosim::runScenario(scenario, sink);
+      simulated += summary.statistics.simulated_time_s;
+      steps += summary.statistics.steps;
+    }
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  std::remove(output.c_str());
+  state.counters["real_time_factor"] = simulated / wall;
+  state.counters["cost_per_step_us"] = 1e6 * wall / static_cast<double>(steps);
+}
+
+const char* const kSchemes[] = {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2"};
+
+// The schemes on the planar Case 1 (1 ms step, no output).
+void BM_PlanarCase1_Scheme(benchmark::State& state) {
+  const char* scheme = kSchemes[state.range(0)];
+  state.SetLabel(scheme);
+  runScenarioBenchmark(state, "case1_locomotive.yaml", {{"simulation.integrator", scheme}}, false);
+}
+BENCHMARK(BM_PlanarCase1_Scheme)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// Fixed and per-second cost: planar Case 1 cut to 1, 3 and 10 s, HDF5 at the default output
+// settings (100 Hz rows, all groups, compressed).
+void BM_PlanarCase1_Duration(benchmark::State& state) {
+  const std::string duration = std::to_string(state.range(0));
+  runScenarioBenchmark(state, "case1_locomotive.yaml",
+                       {{"simulation.duration_s", duration}, {"output.sample_period_s", "0.01"}}, true);
+}
+BENCHMARK(BM_PlanarCase1_Duration)->Arg(1)->Arg(3)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// Output rate: planar Case 1 with rows every 1, 10 and 100 ms (1 kHz is the config's own).
+void BM_PlanarCase1_OutputPeriodMs(benchmark::State& state) {
+  const std::string period = std::to_string(state.range(0) * 1e-3);
+  runScenarioBenchmark(state, "case1_locomotive.yaml", {{"output.sample_period_s", period}}, true);
+}
+BENCHMARK(BM_PlanarCase1_OutputPeriodMs)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The spatial Case 1 (54 coordinates, profile contact): semi-implicit Euler at its 1 ms step
+// against Heun at the 0.5 ms Heun needs there (docs/model.md, "Step").
+void BM_SpatialCase1_SemiImplicitEuler1ms(benchmark::State& state) {
+  runScenarioBenchmark(state, "case1_spatial.yaml",
+                       {{"simulation.integrator", "semi_implicit_euler"}, {"simulation.step_s", "0.001"}}, false);
+}
+BENCHMARK(BM_SpatialCase1_SemiImplicitEuler1ms)->Unit(benchmark::kMillisecond)->Iterations(1);
+void BM_SpatialCase1_Heun05ms(benchmark::State& state) {
+  runScenarioBenchmark(state, "case1_spatial.yaml",
+                       {{"simulation.integrator", "heun"}, {"simulation.step_s", "0.0005"}}, false);
+}
+BENCHMARK(BM_SpatialCase1_Heun05ms)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
