@@ -43,8 +43,7 @@ struct SimulationSettings {
   int control_every_steps = 1;       ///< control period = control_every_steps·step_s
   double creep_speed_floor_m_s = 0.5;///< creep = w / max(|V|, floor) [m/s]
   double max_creep = 2.0;            ///< |creep| above this stops the run (runaway wheel spin) [-]
-  /// The integration scheme (core/integrator_choice.h): the loader's default is semi-implicit
-  /// Euler for the full model, Heun (the only one) for the single wheelset.
+  /// The integration scheme (core/integrator_choice.h); the single wheelset has Heun alone.
   IntegratorChoice integrator = IntegratorChoice::Heun;
   /// Relative accuracy Simbody's error-controlled integrators (rk_merson, semi_explicit_euler2) keep [-].
   double integrator_accuracy = 1e-3;

@@ -47,10 +47,9 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   sim.control_every_steps = static_cast<int>(std::lround(ratio));
   sim.creep_speed_floor_m_s = node.number("creep_speed_floor_m_s", 0.5, NumberRule::above(0.0, 10.0, "m/s"));
   sim.max_creep = node.number("max_creep", 2.0, NumberRule::above(0.0, 1e3, "1"));
-  // The full model's default is the scheme chosen by measurement (docs/performance.md); the
-  // single wheelset has Heun alone.
-  const std::string default_integrator = sc.model == "locomotive" ? "semi_implicit_euler" : "heun";
-  sim.integrator = integratorFromName(node.choice("integrator", default_integrator, integratorNames()));
+  // Heun, the scheme every documented result was computed with (docs/performance.md has the
+  // measured cost and error of the others); the single wheelset has Heun alone.
+  sim.integrator = integratorFromName(node.choice("integrator", "heun", integratorNames()));
   sim.integrator_accuracy = node.number("integrator_accuracy", 1e-3, NumberRule::between(1e-12, 0.1, "1"));
 }
 
