@@ -29,6 +29,13 @@ namespace locosim {
 namespace {
 
 using SimTK::Vec3;
+
+bool allFinite(const SimTK::Vector& v) {
+  double sum = 0.0;  // NaN or ±∞ in any entry makes the product of zero and the sum not finite
+  for (int i = 0; i < v.size(); ++i) sum += 0.0 * v[i];
+  return sum == 0.0;
+}
+
 constexpr int kAxles = LocomotiveDescription::kAxles;
 constexpr int kWheels = LocomotiveMechanics::kWheels;
 
@@ -361,7 +368,8 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
 
   for (long long n = 0; n <= steps; ++n) {
     const double t = n * h;
-    mechanics->checkState(t);
+    // The named check only when some coordinate is not finite (it looks up every body's).
+    if (!allFinite(state.getQ()) || !allFinite(state.getU())) mechanics->checkState(t);
     // Evaluate at the start of the step with the torques applied there: the row's signals.
     for (int a = 0; a < kAxles; ++a) torque_start[a] = drive->axleTorque_Nm(a);
     applied = torque_start;
