@@ -4,6 +4,7 @@ add_executable(locosim_bench
   polach_bench.cpp
   scenario_bench.cpp
   cost_model_bench.cpp
+  realization_bench.cpp
   wheelset_contact_bench.cpp
 )
 target_link_libraries(locosim_bench PRIVATE locosim_lib benchmark::benchmark benchmark::benchmark_main)
