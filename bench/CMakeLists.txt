@@ -1,6 +1,7 @@
 # locosim — benchmarks (Google Benchmark). Run: build/bench/locosim_bench
 find_package(benchmark REQUIRED)
 add_executable(locosim_bench
+  compare_bench.cpp
   polach_bench.cpp
   scenario_bench.cpp
   wheelset_contact_bench.cpp

@@ -1,6 +1,10 @@
-// locosim — whole reference-study runs, with HDF5 output at every step, reporting the
-// real-time factor (simulated seconds per wall second) as the counter `real_time_factor`.
+// locosim — whole scenario runs, with HDF5 output at the config's output settings or into a sink
+// that drops the rows. Every benchmark reports the counters `real_time_factor` (simulated seconds
+// per wall second) and `cost_per_step_us` (wall microseconds per integration step, setup,
+// output and commit included).
 #include <benchmark/benchmark.h>
+
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -13,21 +17,34 @@
 
 namespace {
 
+/// Wall time and integration steps summed over a benchmark's iterations.
+struct RunTotals {
+  double simulated_s = 0.0, wall_s = 0.0;
+  long long steps = 0;
+
+  void add(const locosim::RunSummary& summary, std::chrono::steady_clock::time_point start) {
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    simulated_s += summary.statistics.simulated_time_s;
+    steps += summary.statistics.steps;
+  }
+  void report(benchmark::State& state) const {
+    state.counters["real_time_factor"] = simulated_s / wall_s;
+    state.counters["cost_per_step_us"] = steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0;
+  }
+};
+
 void runWithHdf5(benchmark::State& state, const char* config) {
   const locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
-  const std::string output = "/tmp/locosim_bench_" + scenario.name + ".h5";
-  double simulated = 0.0, wall = 0.0;
+  const std::string output = "/tmp/locosim_bench_" + scenario.name + "_" + std::to_string(getpid()) + ".h5";
+  RunTotals totals;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     locosim::Hdf5ResultWriter writer(output);
     writer.setOutputSettings(scenario.output);
-    const auto summary = locosim::runScenario(scenario, writer);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    simulated += summary.statistics.simulated_time_s;
+    totals.add(locosim::runScenario(scenario, writer), start);
   }
   std::remove(output.c_str());
-  state.counters["real_time_factor"] = simulated / wall;
-  state.counters["steps_per_s"] = benchmark::Counter(simulated / scenario.simulation.step_s, benchmark::Counter::kIsRate);
+  totals.report(state);
 }
 
 void BM_Case1ConstantSpeed_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_constant_speed.yaml"); }
@@ -53,19 +70,20 @@ void runWithoutOutput(benchmark::State& state, const char* config, const char* d
   locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
   if (drive) scenario.drive.name = drive;
   if (configuration) scenario.control.configuration = configuration;
-  double simulated = 0.0, wall = 0.0;
+  RunTotals totals;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     DiscardingSink sink;
-    const auto summary = locosim::runScenario(scenario, sink);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    simulated += summary.statistics.simulated_time_s;
+    totals.add(locosim::runScenario(scenario, sink), start);
   }
-  state.counters["real_time_factor"] = simulated / wall;
+  totals.report(state);
 }
 
 void BM_Case2Acceleration_NoOutput(benchmark::State& state) { runWithoutOutput(state, "case2_acceleration.yaml"); }
 BENCHMARK(BM_Case2Acceleration_NoOutput)->Unit(benchmark::kMillisecond);
+
+void BM_Case1ConstantSpeed_NoOutput(benchmark::State& state) { runWithoutOutput(state, "case1_constant_speed.yaml"); }
+BENCHMARK(BM_Case1ConstantSpeed_NoOutput)->Unit(benchmark::kMillisecond);
 
 // The full Co-Co model (Simbody, 28 degrees of freedom). Without output the run is
 // single-threaded; with HDF5 output the writer thread overlaps the file I/O.

@@ -22,7 +22,7 @@ extra=()
 [ "${FUZZ_KEEP_GOING:-0}" = 1 ] && extra=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
 
 packages=(clang libclang-rt-14-dev cmake ninja-build
-          libsimbody-dev liburdfdom-dev libhdf5-dev libeigen3-dev libyaml-cpp-dev libcli11-dev)
+          libsimbody-dev liburdfdom-dev libhdf5-dev libdeflate-dev libeigen3-dev libyaml-cpp-dev libcli11-dev)
 source scripts/debian_packages.sh
 install_missing_packages "locosim fuzz" "${packages[@]}"
 

@@ -18,7 +18,7 @@ if [ "$mode" != run ] && [ "$mode" != test ]; then
 fi
 
 packages=(cmake ninja-build g++ pkg-config
-          libsimbody-dev liburdfdom-dev libhdf5-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
+          libsimbody-dev liburdfdom-dev libhdf5-dev libdeflate-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libgtest-dev libbenchmark-dev libssl-dev
           python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
           python3-scipy python3-xarray python3-h5netcdf python3-netcdf4 python3-pandas netcdf-bin hdf5-tools)

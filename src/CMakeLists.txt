@@ -25,10 +25,12 @@ add_library(locosim_lib STATIC
   io/comparison_metrics.cpp
   io/config_node.cpp
   io/drive_config.cpp
+  io/chunk_encoder.cpp
   io/hdf5_result_writer.cpp
   io/output_target.cpp
   io/run_summary_table.cpp
   io/scenario_loader.cpp
+  io/variant_config.cpp
   model/locomotive_description.cpp
   model/single_wheelset_model.cpp
   model/traction_channels.cpp
@@ -90,6 +92,11 @@ endif()
 set_source_files_properties(core/provenance.cpp PROPERTIES
   INCLUDE_DIRECTORIES ${LOCOSIM_BUILD_INFO_DIR}
   COMPILE_DEFINITIONS "LOCOSIM_YAML_CPP_VERSION=\"${yaml-cpp_VERSION}\";LOCOSIM_URDFDOM_VERSION=\"${URDFDOM_PC_VERSION}\";LOCOSIM_CLI11_VERSION=\"${CLI11_VERSION}\"")
+# libdeflate: the result writer's chunk compression (zlib streams, read by HDF5's deflate filter).
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
+target_include_directories(locosim_lib PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
+target_link_libraries(locosim_lib PRIVATE ${LIBDEFLATE_LIBRARY})
 target_link_libraries(locosim_lib PUBLIC
   SimTKsimbody SimTKmath SimTKcommon
   urdfdom::urdfdom_model

@@ -44,6 +44,7 @@
 #include "io/hdf5_result_writer.h"
 #include "io/output_target.h"
 #include "io/scenario_loader.h"
+#include "io/variant_config.h"
 
 namespace locosim {
 namespace {
@@ -176,19 +177,8 @@ int compareCommand(const CompareOptions& options) {
     const std::string text = readFile(options.config);
     stem = std::filesystem::path(options.config).stem().string();
     for (Variant& v : variants) {
-      YAML::Node root;
       try {
-        root = YAML::Load(text);
-      } catch (const YAML::Exception&) {
-        loadScenario(options.config);  // reports the syntax error with its place
-        throw;
-      }
-      root["control"]["configuration"] = v.configuration;
-      root["power_plant"]["drive"] = v.drive;
-      YAML::Emitter out;
-      out << root;
-      try {
-        v.scenario = loadScenarioText(out.c_str(), options.config);
+        v.scenario = loadVariantScenario(text, options.config, v.configuration, v.drive);
       } catch (const ConfigError& e) {
         throw ConfigError("variant " + v.configuration + ":" + v.drive + ": " + e.what());
       }

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "io/chunk_encoder.h"
 
 namespace locosim {
 
@@ -164,27 +166,53 @@ struct Hdf5ResultWriter::File {
     int columns = 1;
     int rank = 1;
     Storage storage = Storage::Float64;
+    int source = 0;   // index into `sources`: datasets with equal values share their chunks
   };
   std::vector<Output> outputs;
+  /// Distinct chunk contents of a block: (offset, columns, storage). The copies of /time in the
+  /// groups are one source, encoded once per block and written to every copy.
+  struct Source {
+    int offset = 0;
+    int columns = 1;
+    Storage storage = Storage::Float64;
+  };
+  std::vector<Source> sources;
   std::vector<H5::DataSet> scales;    // coordinate variables, kept open until the file closes
   std::set<std::string> groups{"/"};
   hsize_t block_rows = 0;           // R, rows per block (and chunk length)
-  // Blocks are left uninitialised: every value written to the file is set first.
-  std::unique_ptr<double[]> filling;  // row size × R, column-major: filling[k·R + r]
-  std::unique_ptr<double[]> writing;  // the block the background thread writes
-  hsize_t rows_filling = 0;
-  hsize_t rows_writing = 0;
-  hsize_t rows_written = 0;
-  std::vector<double> column_block; // a multi-column channel's part of a block, row-major
-  std::vector<std::uint8_t> byte_block;
-  std::vector<std::int32_t> int_block;
-  std::vector<float> float_block;
+  bool compress = true;
+  int deflate_level = OutputSettings::kDefaultDeflateLevel;
 
-  // Background writer.
+  /// A block of rows, column-major (values[k·R + r]), and, once encoded, each source's chunk
+  /// as stored in the file (shuffled and deflated, or raw without compression; always a whole
+  /// chunk of R rows, the rows past the end of the run zero).
+  struct Block {
+    std::unique_ptr<double[]> values;
+    hsize_t rows = 0;
+    std::vector<std::vector<unsigned char>> chunks;  // per source
+    std::size_t claimed = 0;  // sources handed to an encoding thread
+    std::size_t encoded = 0;  // sources encoded
+  };
+  std::unique_ptr<Block> filling;                // the block the run fills
+  std::deque<std::unique_ptr<Block>> queue;      // full blocks, oldest first, until written
+  std::vector<std::unique_ptr<Block>> spare;     // written blocks, for reuse
+  hsize_t rows_written = 0;
+  bool writing_file = false;        // a thread is writing the front blocks' chunks to the file
+  /// Queued blocks beyond this make the run encode too (bounds the memory when the run
+  /// produces rows faster than one thread encodes them).
+  std::size_t max_queued_blocks = 4;
+
+  /// Per encoding thread: its compressor and conversion buffers.
+  struct Scratch {
+    std::unique_ptr<ChunkEncoder> encoder;
+    std::vector<unsigned char> raw;   // one chunk in its stored type, row-major
+  };
+  Scratch background_scratch, caller_scratch;
+
+  // Background encoder and writer.
   std::thread thread;
-  std::mutex mutex;
+  std::mutex mutex;                 // guards queue, spare, the blocks' counters, writing_file, stop, error
   std::condition_variable changed;
-  bool pending = false;             // `writing` holds rows not yet written
   bool stop = false;
   std::exception_ptr error;
 
@@ -204,51 +232,116 @@ struct Hdf5ResultWriter::File {
     return h5->openGroup(path);
   }
 
-  /// Appends `rows` rows of the column-major `block` to every dataset.
-  void writeBlock(const double* block, hsize_t rows) {
+  std::unique_ptr<Block> newBlock() {
+    auto block = std::make_unique<Block>();
+    block->values.reset(new double[block_rows * layout.rowSize()]);
+    block->chunks.resize(sources.size());
+    return block;
+  }
+
+  /// Encodes source `s` of `block` into block.chunks[s] (no HDF5 call, no lock held).
+  void encodeSource(Block& block, std::size_t s, Scratch& scratch) {
+    const Source& source = sources[s];
+    const double* first = block.values.get() + static_cast<std::size_t>(source.offset) * block_rows;
+    const std::size_t columns = static_cast<std::size_t>(source.columns);
+    const std::size_t element = static_cast<std::size_t>(bytesOf(source.storage));
+    const std::size_t rows = static_cast<std::size_t>(block.rows);
+    const std::size_t bytes = static_cast<std::size_t>(block_rows) * columns * element;
+    std::vector<unsigned char>& target = compress ? scratch.raw : block.chunks[s];
+    target.resize(bytes);
+    unsigned char* out = target.data();
+    // The values in the stored type, row-major ((time × columns)), converted as C++ does.
+    auto convert = [&](auto zero) {
+      using T = decltype(zero);
+      T* values = reinterpret_cast<T*>(out);
+      for (std::size_t r = 0; r < rows; ++r)
+        for (std::size_t k = 0; k < columns; ++k) values[r * columns + k] = static_cast<T>(first[k * block_rows + r]);
+      std::fill(values + rows * columns, values + static_cast<std::size_t>(block_rows) * columns, T(0));
+    };
+    switch (source.storage) {
+      case Storage::Float64:
+        if (columns == 1) {
+          std::memcpy(out, first, rows * sizeof(double));
+          std::memset(out + rows * sizeof(double), 0, bytes - rows * sizeof(double));
+        } else {
+          convert(0.0);
+        }
+        break;
+      case Storage::Float32: convert(0.0f); break;
+      case Storage::UInt8: convert(std::uint8_t(0)); break;
+      case Storage::Int32: convert(std::int32_t(0)); break;
+    }
+    if (!compress) return;
+    if (!scratch.encoder) scratch.encoder = std::make_unique<ChunkEncoder>(deflate_level);
+    scratch.encoder->encode(out, bytes, element, block.chunks[s]);
+  }
+
+  /// Appends the chunks of `block` to every dataset (HDF5 lock held by the caller).
+  void writeChunks(const Block& block) {
     for (std::size_t c = 0; c < datasets.size(); ++c) {
       const Output& out = outputs[c];
-      const double* first = block + static_cast<std::size_t>(out.offset) * block_rows;
       const hsize_t columns = static_cast<hsize_t>(out.columns);
-      const std::size_t count = rows * columns;
-      const double* values = first;  // a one-column channel is already contiguous
-      if (columns > 1) {
-        column_block.resize(count);
-        for (hsize_t r = 0; r < rows; ++r)
-          for (hsize_t k = 0; k < columns; ++k) column_block[r * columns + k] = first[k * block_rows + r];
-        values = column_block.data();
-      }
-      const hsize_t new_dims[2] = {rows_written + rows, columns};
+      const hsize_t new_dims[2] = {rows_written + block.rows, columns};
       const hsize_t start[2] = {rows_written, 0};
-      const hsize_t extent[2] = {rows, columns};
       H5::DataSet& dataset = datasets[c];
       dataset.extend(new_dims);
-      H5::DataSpace file_space = dataset.getSpace();
-      file_space.selectHyperslab(H5S_SELECT_SET, extent, start);
-      H5::DataSpace memory_space(out.rank, extent);
-      switch (out.storage) {
-        case Storage::Float64:
-          dataset.write(values, H5::PredType::NATIVE_DOUBLE, memory_space, file_space);
-          break;
-        case Storage::Float32:
-          float_block.assign(values, values + count);
-          dataset.write(float_block.data(), H5::PredType::NATIVE_FLOAT, memory_space, file_space);
-          break;
-        case Storage::UInt8:
-          byte_block.assign(values, values + count);
-          dataset.write(byte_block.data(), H5::PredType::NATIVE_UINT8, memory_space, file_space);
-          break;
-        case Storage::Int32:
-          int_block.assign(values, values + count);
-          dataset.write(int_block.data(), H5::PredType::NATIVE_INT32, memory_space, file_space);
-          break;
-      }
+      const std::vector<unsigned char>& chunk = block.chunks[out.source];
+      if (H5Dwrite_chunk(dataset.getId(), H5P_DEFAULT, 0, start, chunk.size(), chunk.data()) < 0)
+        throw H5::Exception("H5Dwrite_chunk", "cannot write a chunk of " + dataset.getObjName());
     }
-    rows_written += rows;
+    rows_written += block.rows;
   }
 
   std::string target;  // the final path, for messages
   std::atomic<bool> failed{false};  // an HDF5 call on this file failed
+
+  /// One piece of work, `lock` held on entry and on return: encodes one source of the oldest
+  /// block that has one left, or writes the encoded blocks at the front of the queue to the
+  /// file. False if there was nothing to do.
+  bool workOnce(std::unique_lock<std::mutex>& lock, Scratch& scratch) {
+    if (error) return false;
+    if (!writing_file && !queue.empty() && queue.front()->encoded == sources.size()) {
+      writing_file = true;
+      std::exception_ptr failure;
+      while (!queue.empty() && queue.front()->encoded == sources.size() && !failure) {
+        std::unique_ptr<Block> block = std::move(queue.front());
+        queue.pop_front();
+        lock.unlock();
+        try {
+          std::lock_guard<std::mutex> library(hdf5Library());
+          guarded(target, failed, [&] { writeChunks(*block); });
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        lock.lock();
+        block->rows = 0;
+        block->claimed = block->encoded = 0;
+        spare.push_back(std::move(block));
+      }
+      writing_file = false;
+      if (failure && !error) error = failure;
+      changed.notify_all();
+      return true;
+    }
+    for (std::unique_ptr<Block>& queued : queue) {
+      Block& block = *queued;
+      if (block.claimed == sources.size()) continue;
+      const std::size_t s = block.claimed++;
+      lock.unlock();
+      std::exception_ptr failure;
+      try {
+        encodeSource(block, s, scratch);
+      } catch (const std::exception& e) {
+        failure = std::make_exception_ptr(OutputError(target, e.what()));
+      }
+      lock.lock();
+      ++block.encoded;
+      if (failure && !error) error = failure;
+      changed.notify_all();
+      return true;
+    }
+    return false;
+  }
 
   /// Closes the datasets and the file (HDF5 lock held); a failed close leaves `h5` unfreed.
   void closeFile() {
@@ -284,41 +377,43 @@ struct Hdf5ResultWriter::File {
     }
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
-      changed.wait(lock, [this] { return pending || stop; });
-      if (!pending) return;  // stop with nothing left to write
-      lock.unlock();
-      std::exception_ptr failure;
-      try {
-        std::lock_guard<std::mutex> library(hdf5Library());
-        guarded(target, failed, [&] { writeBlock(writing.get(), rows_writing); });
-      } catch (...) {
-        failure = std::current_exception();
-      }
-      lock.lock();
-      if (failure && !error) error = failure;
-      pending = false;
-      changed.notify_all();
+      if (stop) return;
+      if (!workOnce(lock, background_scratch)) changed.wait(lock);
     }
   }
 
-  /// Blocks until the background thread has written what it was given; rethrows its error.
-  void waitIdle() {
+  /// The run's thread joins the work until every queued block is in the file; rethrows an
+  /// encoding or writing error.
+  void drain() {
     std::unique_lock<std::mutex> lock(mutex);
-    changed.wait(lock, [this] { return !pending; });
+    while (!error && (!queue.empty() || writing_file))
+      if (!workOnce(lock, caller_scratch)) changed.wait(lock);
     if (error) std::rethrow_exception(error);
   }
 
-  /// Hands the filled block to the background thread and starts filling the other one.
+  /// Rethrows an error of the background thread, if any.
+  void checkError() {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (error) std::rethrow_exception(error);
+  }
+
+  /// Queues the filled block for encoding and starts filling another one. With too many blocks
+  /// queued the run's thread encodes too, until the queue is short again.
   void handOff() {
-    waitIdle();
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      filling.swap(writing);
-      rows_writing = rows_filling;
-      pending = true;
-    }
+    std::unique_lock<std::mutex> lock(mutex);
+    if (error) std::rethrow_exception(error);
+    queue.push_back(std::move(filling));
     changed.notify_all();
-    rows_filling = 0;
+    while (!error && queue.size() > max_queued_blocks)
+      if (!workOnce(lock, caller_scratch)) changed.wait(lock);
+    if (error) std::rethrow_exception(error);
+    if (!spare.empty()) {
+      filling = std::move(spare.back());
+      spare.pop_back();
+    } else {
+      lock.unlock();
+      filling = newBlock();
+    }
   }
 
   void stopWriter() {
@@ -424,8 +519,11 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   std::unique_lock<std::mutex> library(hdf5Library());
   f.layout = layout;
   f.block_rows = static_cast<hsize_t>(rows_per_block_);
-  f.filling.reset(new double[f.block_rows * layout.rowSize()]);
-  f.writing.reset(new double[f.block_rows * layout.rowSize()]);
+  f.compress = settings_.compression;
+  f.deflate_level = settings_.deflate_level;
+  // At most about 64 MB of rows waiting to be encoded (at least two blocks).
+  const double block_bytes = 8.0 * static_cast<double>(f.block_rows) * layout.rowSize();
+  f.max_queued_blocks = static_cast<std::size_t>(std::max(2.0, 64e6 / std::max(block_bytes, 1.0)));
   guarded(path_, file_->failed, [&] {
     // An extendible (time) or (time × columns) dataset, chunked a block at a time.
     auto createSeries = [&](const std::string& path, Storage storage, int columns, bool table) {
@@ -445,7 +543,7 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
       access.setChunkCache(0, 0, 1.0);  // whole chunks go straight to the file, not via a cache copy
       H5::DataSet dataset = f.h5->createDataSet(path, nativeType(storage), space, properties, access);
       f.datasets.push_back(dataset);
-      f.outputs.push_back({layout.offset(time_channel), columns, rank, storage});
+      f.outputs.push_back({layout.offset(time_channel), columns, rank, storage, 0});
       return dataset;
     };
     auto checkFree = [&](const std::string& path) {
@@ -530,6 +628,15 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
     for (auto& entry : group_time) f.scales.push_back(entry.second);
   });
   library.unlock();
+  for (File::Output& out : f.outputs) {
+    std::size_t s = 0;
+    while (s < f.sources.size() && !(f.sources[s].offset == out.offset && f.sources[s].columns == out.columns &&
+                                     f.sources[s].storage == out.storage))
+      ++s;
+    if (s == f.sources.size()) f.sources.push_back({out.offset, out.columns, out.storage});
+    out.source = static_cast<int>(s);
+  }
+  f.filling = f.newBlock();
   f.thread = std::thread([&f] { f.runWriter(); });
 }
 
@@ -539,13 +646,13 @@ void Hdf5ResultWriter::appendRow(const double* row) {
   ++rows_seen_;
   if (!sampled) return;
   const int size = f.layout.rowSize();
-  double* column = f.filling.get() + f.rows_filling;
+  double* column = f.filling->values.get() + f.filling->rows;
   for (int k = 0; k < size; ++k, column += f.block_rows) *column = row[k];
-  if (++f.rows_filling == f.block_rows) f.handOff();
+  if (++f.filling->rows == f.block_rows) f.handOff();
 }
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name, const std::string& value) {
-  file_->waitIdle();
+  file_->checkError();
   std::lock_guard<std::mutex> library(hdf5Library());
   guarded(path_, file_->failed, [&] {
     H5::Group g = file_->openGroup(group);
@@ -555,7 +662,7 @@ void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string&
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name,
                                     const std::vector<double>& value, const std::string& unit) {
-  file_->waitIdle();
+  file_->checkError();
   std::lock_guard<std::mutex> library(hdf5Library());
   guarded(path_, file_->failed, [&] {
     H5::Group g = file_->openGroup(group);
@@ -569,8 +676,8 @@ void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string&
 
 void Hdf5ResultWriter::commit() {
   File& f = *file_;
-  if (f.rows_filling > 0) f.handOff();
-  f.waitIdle();
+  if (f.filling && f.filling->rows > 0) f.handOff();
+  f.drain();
   f.stopWriter();
   {
     std::lock_guard<std::mutex> library(hdf5Library());
