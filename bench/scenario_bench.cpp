@@ -33,8 +33,10 @@ struct RunTotals {
   }
 };
 
-void runWithHdf5(benchmark::State& state, const char* config) {
-  const locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
+/// `duration_s` > 0 replaces the config's simulation.duration_s.
+void runWithHdf5(benchmark::State& state, const char* config, double duration_s = 0.0) {
+  locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
+  if (duration_s > 0.0) scenario.simulation.duration_s = duration_s;
   const std::string output = "/tmp/locosim_bench_" + scenario.name + "_" + std::to_string(getpid()) + ".h5";
   RunTotals totals;
   for (auto _ : state) {
@@ -52,6 +54,11 @@ BENCHMARK(BM_Case1ConstantSpeed_Hdf5)->Unit(benchmark::kMillisecond);
 
 void BM_Case2Acceleration_Hdf5(benchmark::State& state) { runWithHdf5(state, "case2_acceleration.yaml"); }
 BENCHMARK(BM_Case2Acceleration_Hdf5)->Unit(benchmark::kMillisecond);
+
+// The fixed cost of a single-wheelset run with a result file (file, datasets, attributes,
+// provenance, commit): Case 1 cut to 10 steps.
+void BM_Case1ConstantSpeed_TenSteps_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_constant_speed.yaml", 0.01); }
+BENCHMARK(BM_Case1ConstantSpeed_TenSteps_Hdf5)->Unit(benchmark::kMillisecond);
 
 /// The model alone: rows go to a sink that drops them, to separate simulation from I/O.
 class DiscardingSink : public locosim::ResultSink {

@@ -80,6 +80,10 @@ double bestGridCreep(double normal_load_N, double speed_m_s, const ContactPatch&
 
 const AdhesionOptimum& AdhesionOptimumCache::get(double normal_load_N, double speed_m_s, int condition,
                                                  const ContactPatch& patch, const PolachFriction& friction) {
+  // The same inputs as the last call give the same keys (a held speed, a constant load).
+  if (speed_m_s == last_speed_ && normal_load_N == last_load_ && condition == condition_key_) return value_;
+  last_speed_ = speed_m_s;
+  last_load_ = normal_load_N;
   const long long speed_key = std::llround(std::fabs(speed_m_s) / speed_resolution_);
   const long long load_key = std::llround(normal_load_N / load_resolution_);
   if (speed_key != speed_key_ || load_key != load_key_ || condition != condition_key_) {

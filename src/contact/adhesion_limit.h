@@ -42,6 +42,7 @@ class AdhesionOptimumCache {
   double load_resolution_;
   long long speed_key_ = -1, load_key_ = -1;
   int condition_key_ = -1;
+  double last_speed_ = 0.0, last_load_ = -1.0;  // the last call's inputs (condition: condition_key_)
   AdhesionOptimum value_;
 };
 

@@ -72,7 +72,8 @@ void ComparisonMetrics::begin(const ChannelLayout& layout) {
   figures_.slip_energy_J.assign(axles_, 0.0);
   utilisation_sum_.assign(axles_, 0.0);
   torque_sum_.assign(axles_, 0.0);
-  previous_.assign(layout.rowSize(), 0.0);
+  previous_force_.assign(axles_, 0.0);
+  previous_slip_.assign(axles_, 0.0);
   next_.begin(layout);
 }
 
@@ -81,13 +82,13 @@ void ComparisonMetrics::appendRow(const double* row) {
   const double t = row[time_];
   for (int a = 0; a < axles_; ++a) figures_.max_creep[a] = std::max(figures_.max_creep[a], row[creep_ + a]);
   if (have_previous_) {
-    const double dt = t - previous_[time_];
+    const double dt = t - previous_time_;
     // Trapezoidal integrals over the step.
-    figures_.rail_energy_J += 0.5 * dt * (row[effort_] * row[speed_] + previous_[effort_] * previous_[speed_]);
+    figures_.rail_energy_J += 0.5 * dt * (row[effort_] * row[speed_] + previous_effort_ * previous_speed_);
     for (int a = 0; a < axles_; ++a)
-      figures_.slip_energy_J[a] += 0.5 * dt * (row[force_ + a] * row[slip_ + a] + previous_[force_ + a] * previous_[slip_ + a]);
+      figures_.slip_energy_J[a] += 0.5 * dt * (row[force_ + a] * row[slip_ + a] + previous_force_[a] * previous_slip_[a]);
     if (traction_ && !reached_) {
-      effort_integral_ += 0.5 * dt * (row[effort_] + previous_[effort_]);
+      effort_integral_ += 0.5 * dt * (row[effort_] + previous_effort_);
       phase_time_ += dt;
     }
   }
@@ -106,7 +107,11 @@ void ComparisonMetrics::appendRow(const double* row) {
       figures_.distance_to_target_m = row[position_];
     }
   }
-  std::copy(row, row + previous_.size(), previous_.begin());
+  previous_time_ = t;
+  previous_effort_ = row[effort_];
+  previous_speed_ = row[speed_];
+  std::copy(row + force_, row + force_ + axles_, previous_force_.begin());
+  std::copy(row + slip_, row + slip_ + axles_, previous_slip_.begin());
   have_previous_ = true;
 }
 

@@ -74,7 +74,9 @@ class ComparisonMetrics : public ResultSink {
   int axles_ = 0;
   int time_ = 0, speed_ = 0, position_ = 0, effort_ = 0, notch_ = 0, creep_ = 0, mu_ = 0, mu_max_ = 0, force_ = 0, slip_ = 0, torque_ = 0;
   bool have_previous_ = false, traction_ = false, reached_ = false;
-  std::vector<double> previous_;
+  // The previous row's values the trapezoidal integrals need.
+  double previous_time_ = 0.0, previous_effort_ = 0.0, previous_speed_ = 0.0;
+  std::vector<double> previous_force_, previous_slip_;
   double effort_integral_ = 0.0, phase_time_ = 0.0, phase_start_ = 0.0;
   std::vector<double> utilisation_sum_, torque_sum_;
   long long utilisation_rows_ = 0;

@@ -642,9 +642,12 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
 
 void Hdf5ResultWriter::appendRow(const double* row) {
   File& f = *file_;
-  const bool sampled = rows_seen_ % std::max(1, settings_.sample_every_steps) == 0;
   ++rows_seen_;
-  if (!sampled) return;
+  if (rows_to_skip_ > 0) {  // rows 0, N, 2N, … are written
+    --rows_to_skip_;
+    return;
+  }
+  rows_to_skip_ = std::max(1, settings_.sample_every_steps) - 1;
   const int size = f.layout.rowSize();
   double* column = f.filling->values.get() + f.filling->rows;
   for (int k = 0; k < size; ++k, column += f.block_rows) *column = row[k];

@@ -71,6 +71,7 @@ class Hdf5ResultWriter : public ResultSink {
   int rows_per_block_;
   OutputSettings settings_;
   long long rows_seen_ = 0;  // rows given to appendRow, sampled or not
+  int rows_to_skip_ = 0;     // rows to pass over before the next sampled one
   long long limit_rows_ = -1;
   double limit_bytes_ = 0.0;
   std::string limit_option_;

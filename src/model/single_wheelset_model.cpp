@@ -61,8 +61,12 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   double stiffest_slope = 0.0;
   for (const PolachFriction& f : friction) stiffest_slope = std::max(stiffest_slope, 2.0 * polachSmallCreepSlope(sc.contact, f));
   const double contact_rate = r * r * stiffest_slope / J;  // λ·V [m/s²]
+  // Above this speed h·λ is below kMaxStepTimesRate with a margin far beyond rounding: one
+  // sub-step, without the divisions of the guard.
+  const double one_substep_speed = contact_rate * h / kMaxStepTimesRate * (1.0 + 1e-9);
   auto substepsFor = [&](double t, double speed) {
     const double floor_speed = std::max(std::fabs(speed), sim.creep_speed_floor_m_s);
+    if (floor_speed > one_substep_speed) return 1;
     return creepSubsteps(h, contact_rate / floor_speed, t,
                          [&] { return "axle 1 creep dynamics at " + messageNumber(speed) + " m/s"; });
   };
@@ -152,9 +156,14 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
   // Progress and the cancel flag every 0.5 % of the run, and at least every 1000 steps, so a
   // signal ends even a very long run promptly.
   const long long progress_every = std::clamp<long long>(steps / 200, 1, 1000);
+  // Steps until the next control instant and the next progress report (n % period == 0).
+  int until_control = 0;
+  long long until_progress = 0;
   for (long long n = 0; n < steps; ++n) {
     const double t = n * h;
-    if (n % sim.control_every_steps == 0) {
+    const bool control_instant = until_control == 0;
+    until_control = (control_instant ? sim.control_every_steps : until_control) - 1;
+    if (control_instant) {
       const double V = constant_speed ? sc.initial_speed_m_s : x[kSpeed];
       const int condition = sc.friction_schedule.conditionAt(t, x[kPosition]);
       notch = sc.notch.notchAt(t);
@@ -173,16 +182,21 @@ RunStatistics SingleWheelsetModel::run(ResultSink& sink, const RunMonitor& monit
     drive->advance(&torque_command, &x[kOmega], h);
     torque_end = drive->axleTorque_Nm(0);
     const int substeps = substepsFor(t, constant_speed ? sc.initial_speed_m_s : x[kSpeed]);
-    const double hs = h / substeps;
+    // The torque ramps linearly over the step; x / 1 is x, so one sub-step skips the divisions.
+    const double hs = substeps == 1 ? h : h / substeps;
+    const double torque_rise = torque_end - torque_start;
     for (int j = 0; j < substeps; ++j) {
       take_sample = j == 0;
-      torque_a = torque_start + (torque_end - torque_start) * j / substeps;
-      torque_b = torque_start + (torque_end - torque_start) * (j + 1) / substeps;
+      const double rise_a = torque_rise * j, rise_b = torque_rise * (j + 1);
+      torque_a = torque_start + (substeps == 1 ? rise_a : rise_a / substeps);
+      torque_b = torque_start + (substeps == 1 ? rise_b : rise_b / substeps);
       heunStep(x, t + j * hs, hs, derivative);
     }
     checkContact(t);
     record(t, x_start);
-    if (n % progress_every == 0) {
+    const bool progress_instant = until_progress == 0;
+    until_progress = (progress_instant ? progress_every : until_progress) - 1;
+    if (progress_instant) {
       if (monitor.cancel && monitor.cancel->load(std::memory_order_relaxed))
         throw RunCancelled("run cancelled at t = " + messageNumber(t) + " s");
       if (monitor.progress) monitor.progress(static_cast<double>(n) / steps);
