@@ -3,6 +3,7 @@
 
 
 #include "core/scenario.h"
+#include "core/scenario_runner.h"
 #include "io/config_node.h"
 #include "io/hdf5_result_writer.h"
 
@@ -10,11 +11,6 @@ namespace locosim {
 
 /// Default of --max-output-gb (run, compare) [GB, 10^9 bytes].
 constexpr double kDefaultMaxOutputGb = 20.0;
-
-/// Rows a scenario's result file will hold: one per step and the initial row.
-inline long long resultRows(const Scenario& scenario) {
-  return static_cast<long long>(scenario.simulation.duration_s / scenario.simulation.step_s + 0.5) + 1;
-}
 
 /// Refuses, when the model declares its channels, a result of `scenario` above `max_output_gb`
 /// (the --max-output-gb option, named with its value in the message).

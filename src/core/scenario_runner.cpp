@@ -24,8 +24,13 @@ std::unique_ptr<Model> makeModel(const Scenario& scenario) {
   throw std::invalid_argument("unknown model '" + scenario.model + "'");
 }
 
+long long resultRows(const Scenario& scenario) {
+  return static_cast<long long>(scenario.simulation.duration_s / scenario.simulation.step_s + 0.5) + 1;
+}
+
 RunSummary runScenario(const Scenario& scenario, ResultSink& sink, const RunMonitor& monitor) {
   auto model = makeModel(scenario);
+  sink.expectRows(resultRows(scenario));
   const std::string start_time = utcTimestamp(std::chrono::system_clock::now());
   const auto start = std::chrono::steady_clock::now();
   RunSummary summary;

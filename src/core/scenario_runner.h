@@ -20,6 +20,9 @@ struct RunSummary {
   double realTimeFactor() const { return wall_time_s > 0.0 ? statistics.simulated_time_s / wall_time_s : 0.0; }
 };
 
+/// Rows a scenario's results hold: one per step and the initial row.
+long long resultRows(const Scenario& scenario);
+
 /// The model named by `scenario.model`.
 std::unique_ptr<Model> makeModel(const Scenario& scenario);
 

@@ -54,6 +54,7 @@ class ComparisonMetrics : public ResultSink {
   /// `target_speed_m_s` may be NaN (no target: the traction phase runs to the end).
   ComparisonMetrics(ResultSink& next, double target_speed_m_s) : next_(next), target_(target_speed_m_s) {}
 
+  void expectRows(long long rows) override { next_.expectRows(rows); }
   void begin(const ChannelLayout& layout) override;
   void appendRow(const double* row) override;
   void setAttribute(const std::string& group, const std::string& name, const std::string& value) override {

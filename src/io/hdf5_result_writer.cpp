@@ -519,6 +519,11 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   std::unique_lock<std::mutex> library(hdf5Library());
   f.layout = layout;
   f.block_rows = static_cast<hsize_t>(rows_per_block_);
+  if (expected_rows_ > 0) {
+    const long long sampled = (expected_rows_ - 1) / every + 1;
+    const long long blocks = (sampled + rows_per_block_ - 1) / rows_per_block_;
+    f.block_rows = static_cast<hsize_t>((sampled + blocks - 1) / blocks);
+  }
   f.compress = settings_.compression;
   f.deflate_level = settings_.deflate_level;
   // At most about 64 MB of rows waiting to be encoded (at least two blocks).

@@ -41,6 +41,10 @@ class Hdf5ResultWriter : public ResultSink {
 
   /// Creates the datasets. An output.groups entry the layout has no channels for is a
   /// ConfigError listing the groups it has.
+  /// With the run's row count known, the blocks (and chunks) split the sampled rows evenly
+  /// into as few blocks of at most `rows_per_block` rows as hold them, so the last chunk is
+  /// not mostly padding.
+  void expectRows(long long rows) override { expected_rows_ = rows; }
   void begin(const ChannelLayout& layout) override;
   void appendRow(const double* row) override;
   void setAttribute(const std::string& group, const std::string& name, const std::string& value) override;
@@ -73,6 +77,7 @@ class Hdf5ResultWriter : public ResultSink {
   long long rows_seen_ = 0;  // rows given to appendRow, sampled or not
   int rows_to_skip_ = 0;     // rows to pass over before the next sampled one
   long long limit_rows_ = -1;
+  long long expected_rows_ = -1;
   double limit_bytes_ = 0.0;
   std::string limit_option_;
   std::unique_ptr<File> file_;

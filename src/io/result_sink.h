@@ -1,6 +1,6 @@
 // locosim — where a run's rows go.
 // Owns: the interface between a model's run loop and its storage (HDF5 file, memory for
-// tests). Sequence: begin(layout) → appendRow() per recorded step → attributes at any time
+// tests). Sequence: [expectRows(n)] → begin(layout) → appendRow() per recorded step → attributes at any time
 // → commit(). A sink destroyed without commit() must leave nothing that looks complete.
 #pragma once
 
@@ -14,6 +14,9 @@ namespace locosim {
 class ResultSink {
  public:
   virtual ~ResultSink() = default;
+  /// How many rows the run will give appendRow (a hint, before begin(); a sink may size its
+  /// storage by it, and must still take any other number).
+  virtual void expectRows(long long /*rows*/) {}
   virtual void begin(const ChannelLayout& layout) = 0;
   /// `row` holds layout.rowSize() values; flags and indices are stored as doubles here and
   /// converted to the channel's type by the sink.
