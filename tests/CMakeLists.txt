@@ -3,6 +3,7 @@
 # fuzz-target replays.
 # Label `unit`: the GoogleTest tests and the replays (what the sanitizer build runs).
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # an independent inflate for the chunk encoder tests
 include(GoogleTest)
 
 add_executable(locosim_tests
@@ -26,6 +27,7 @@ add_executable(locosim_tests
   core/provenance_test.cpp
   core/simbody_ndebug_test.cpp
   io/channel_layout_test.cpp
+  io/chunk_encoder_test.cpp
   io/config_loader_test.cpp
   io/hdf5_result_writer_test.cpp
   io/output_sampling_test.cpp
@@ -62,7 +64,7 @@ add_executable(locosim_tests
   io/irregularity_config_test.cpp
   io/spatial_config_test.cpp
 )
-target_link_libraries(locosim_tests PRIVATE locosim_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(locosim_tests PRIVATE locosim_lib ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_definitions(locosim_tests PRIVATE LOCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(locosim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(locosim_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
