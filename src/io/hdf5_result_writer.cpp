@@ -1,9 +1,12 @@
 // locosim — HDF5 result writer (see hdf5_result_writer.h).
-// Rows are gathered column-major in a block; a full block is handed to a background thread
-// that writes it while the simulation fills the other block (double buffering), so on two
-// cores the run and the file I/O overlap. Only one thread touches the HDF5 library at any
-// time: attribute writes and commit wait until the background write is done. Dimension
-// scales come from HDF5's high-level library (H5DS).
+// Rows are gathered column-major in a block; a full block joins a queue. Encoding a block's
+// chunks (conversion to the stored type, shuffle, deflate) needs no HDF5 call and runs without
+// the HDF5 lock, one dataset's chunk at a time, on the background thread and, when the queue
+// grows long or at commit, on the run's thread too; the datasets holding the same values (the
+// groups' copies of /time) share one encoded chunk. The encoded blocks go to the file in order,
+// each chunk whole (H5Dwrite_chunk) under the process-wide HDF5 lock, so several writers
+// (`locosim compare`) compress in parallel. Dimension scales come from HDF5's high-level
+// library (H5DS).
 #include "io/hdf5_result_writer.h"
 
 #include <H5Cpp.h>

@@ -7,8 +7,11 @@
 // dimension scales attached to the datasets' dimensions, so each group opens on its own as a
 // netCDF/xarray dataset with real coordinates. OutputSettings choose the rows (every N-th,
 // decimated here: a sink before this one sees every row), the groups, compression and the
-// float precision. Rows are buffered and written a block at a time by a background thread,
-// so the run and the file I/O overlap. The file is written to a temporary file of its own, "<path>.XXXXXX.partial"
+// float precision. Rows are buffered a block at a time (a block is one chunk of every dataset:
+// at most `rows_per_block` rows, the run's rows split evenly when expectRows() told their
+// number); a background thread shuffles and deflates the blocks' chunks (io/chunk_encoder.h,
+// outside the HDF5 library) and writes them whole (H5Dwrite_chunk), so the run, the
+// compression and the file I/O overlap; at commit the run's thread encodes too. The file is written to a temporary file of its own, "<path>.XXXXXX.partial"
 // (io/output_target.h), renamed over <path> only by commit(); a writer destroyed without
 // commit() deletes it, so a failed or interrupted run never leaves a file that looks complete
 // and never harms an earlier complete one. Every HDF5 failure, in the background thread too,
