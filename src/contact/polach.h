@@ -6,6 +6,10 @@
 // positive force on the wheel along +x (forward).
 #pragma once
 
+#include <cmath>
+
+#include "core/units.h"
+
 namespace locosim {
 
 /// Elliptic contact patch and material constants of one wheel–rail contact.
@@ -26,15 +30,30 @@ struct PolachFriction {
 };
 
 /// μ(w) = μ_s·((1 − A)·e^(−B·|w|) + A), the slip-velocity dependent friction (6.14).
-double polachFrictionCoefficient(const PolachFriction& friction, double slip_velocity_m_s);
+inline double polachFrictionCoefficient(const PolachFriction& friction, double slip_velocity_m_s) {
+  const double decay = std::exp(-friction.decay_B_s_per_m * std::fabs(slip_velocity_m_s));
+  return friction.mu_static * ((1.0 - friction.ratio_A) * decay + friction.ratio_A);
+}
 
 /// Creep force of one wheel [N] (6.16)–(6.17).
 ///   ε = G·π·a·b·C11·|s| / (4·Q·μ),
 ///   F = sign(s)·(2·Q·μ/π)·( k_A·ε / (1 + (k_A·ε)²) + arctan(k_S·ε) ).
 /// `creep` s is (V_w − V)/V [-]; `slip_velocity_m_s` w = V_w − V [m/s] sets μ.
 /// Safe everywhere: zero for zero creep, zero or negative load, or zero friction; odd in s.
-double polachCreepForce(double normal_load_N, double creep, double slip_velocity_m_s,
-                        const ContactPatch& patch, const PolachFriction& friction);
+/// Inline: the step loops call it per wheel and stage.
+inline double polachCreepForce(double normal_load_N, double creep, double slip_velocity_m_s,
+                               const ContactPatch& patch, const PolachFriction& friction) {
+  if (!(normal_load_N > 0.0) || creep == 0.0) return 0.0;  // lifted wheel or pure rolling
+  const double mu = polachFrictionCoefficient(friction, slip_velocity_m_s);
+  if (!(mu > 0.0)) return 0.0;
+  // Gradient of tangential stress in the contact area, ε (6.17).
+  const double epsilon = patch.shear_modulus_Pa * kPi * patch.semi_axis_a_m * patch.semi_axis_b_m *
+                         patch.kalker_c11 * std::fabs(creep) / (4.0 * normal_load_N * mu);
+  const double kA_eps = friction.reduction_kA * epsilon;
+  const double magnitude = (2.0 * normal_load_N * mu / kPi) *
+                           (kA_eps / (1.0 + kA_eps * kA_eps) + std::atan(friction.reduction_kS * epsilon));
+  return creep > 0.0 ? magnitude : -magnitude;
+}
 
 /// Kalker's linear-theory creep force slope of one wheel [N per unit creep]:
 /// dF/ds at s = 0 equals G·a·b·C11·(k_A + k_S)/2 (Polach's reduced Kalker slope).
