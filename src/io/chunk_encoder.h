@@ -3,9 +3,7 @@
 // followed by a zlib stream (deflate, as HDF5's deflate filter writes with zlib), so that a chunk
 // can be encoded outside the HDF5 library, on any thread, and handed to H5Dwrite_chunk; every
 // HDF5, netCDF-4, h5py or xarray reader decodes it with the dataset's declared filters.
-// The compressor is libdeflate (its levels 1…12; the writer passes output.deflate_level 1…9);
-// a chunk made of long runs of equal bytes (a constant or held channel) is written as a fixed-
-// Huffman block of runs instead, at any level.
+// The compressor is libdeflate (its levels 1…12; the writer passes output.deflate_level 1…9).
 // Not thread-safe: one encoder per thread.
 #pragma once
 
