@@ -40,6 +40,12 @@ ContactGeometry::ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail,
     throw ConfigError("wheelset/track geometry: radius, gauge and flange-back spacing must be "
                       "positive, the rail inclination below 0.2 rad, the gauge depth >= 0");
   }
+  for (int side : {+1, -1}) {
+    const double th = side * a;
+    rail_cos_[side > 0 ? 0 : 1] = std::cos(th);
+    rail_sin_[side > 0 ? 0 : 1] = std::sin(th);
+  }
+  inclination_cos_ = std::cos(a);
   // Height: the inclined rail's highest point at z = 0 (maximum of sin a·v + cos a·z_r(v)).
   auto height = [&](double v) { return std::sin(a) * v + std::cos(a) * rail_.z(v); };
   auto dheight = [&](double v) { return std::sin(a) + std::cos(a) * rail_.at(v).slope; };
@@ -118,9 +124,9 @@ double ContactGeometry::railTopBound(int side, double track_y) const {
 
 void ContactGeometry::railTrackPoint(int side, double v, double* y, double* z, double* dy,
                                      double* dz) const {
-  const double th = side * geometry_.rail_inclination_rad;
   const WheelRailProfile::Point p = rail_.at(v);
-  const double c = std::cos(th), s = std::sin(th), a = side * v;
+  const int index = side > 0 ? 0 : 1;
+  const double c = rail_cos_[index], s = rail_sin_[index], a = side * v;
   *y = side * rail_origin_y_ + c * a - s * p.z_m;
   *z = rail_origin_z_ + s * a + c * p.z_m;
   *dy = c * side - s * p.slope;
@@ -137,7 +143,7 @@ double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, do
   }
   // Start: the upright rail's v, plus the offset the inclination gave at a nearby point (a
   // scan's previous knot) if the caller passes one.
-  const double upright = side * (track_y - side * rail_origin_y_) / std::cos(geometry_.rail_inclination_rad);
+  const double upright = side * (track_y - side * rail_origin_y_) / inclination_cos_;
   double v = std::clamp(upright + (v_offset ? *v_offset : 0.0), rail_.yMin(), rail_.yMax());
   double y = 0, z = 0, dy = 1, dz = 0;
   for (int it = 0; it < 50; ++it) {

@@ -118,6 +118,9 @@ class ContactGeometry {
   WheelRailProfile wheel_, rail_;
   WheelsetTrackGeometry geometry_;
   double rail_origin_y_ = 0.0, rail_origin_z_ = 0.0;
+  // The rails' inclination: cosine and sine of ±a for [left, right] (each rail turned by
+  // side·a), and cos a; fixed for the geometry, so not evaluated again at every rail point.
+  double rail_cos_[2] = {1.0, 1.0}, rail_sin_[2] = {0.0, 0.0}, inclination_cos_ = 1.0;
   std::vector<WheelRailProfile::Point> wheel_knot_points_;  // the wheel spline at its knots
   double rail_track_y_min_[2] = {0.0, 0.0}, rail_track_y_max_[2] = {0.0, 0.0};  // [left, right]
   // An upper bound of each rail's height over bins of track y (the scan's lower bound of the gap).

@@ -99,6 +99,7 @@ WheelRailProfile WheelRailProfile::fromPoints(std::vector<double> y_m, std::vect
   p.y_ = std::move(y_m);
   p.z_ = std::move(z_m);
   p.buildSpline();
+  p.buildKnotIndex();
   return p;
 }
 
@@ -122,18 +123,18 @@ void WheelRailProfile::buildSpline() {
   }
 }
 
-WheelRailProfile::Point WheelRailProfile::at(double y) const {
-  y = std::clamp(y, y_.front(), y_.back());
-  auto it = std::upper_bound(y_.begin(), y_.end(), y);
-  std::size_t i = static_cast<std::size_t>(it - y_.begin());
-  i = std::clamp<std::size_t>(i, 1, y_.size() - 1) - 1;
-  const double h = y_[i + 1] - y_[i];
-  const double a = (y_[i + 1] - y) / h, b = (y - y_[i]) / h;
-  Point p;
-  p.z_m = a * z_[i] + b * z_[i + 1] + ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * h * h / 6.0;
-  p.slope = (z_[i + 1] - z_[i]) / h + ((1.0 - 3.0 * a * a) * m_[i] + (3.0 * b * b - 1.0) * m_[i + 1]) * h / 6.0;
-  p.second_1_per_m = a * m_[i] + b * m_[i + 1];
-  return p;
+// The bins for intervalOf: half the closest knots' spacing wide, so at most one knot lies in a bin.
+void WheelRailProfile::buildKnotIndex() {
+  double closest = y_.back() - y_.front();
+  for (std::size_t i = 1; i < y_.size(); ++i) closest = std::min(closest, y_[i] - y_[i - 1]);
+  const double width = 0.5 * closest;
+  const auto bins = static_cast<std::size_t>(std::ceil((y_.back() - y_.front()) / width)) + 1;
+  inverse_bin_width_ = 1.0 / width;
+  first_knot_above_.resize(bins);
+  for (std::size_t j = 0; j < bins; ++j) {
+    const double start = y_.front() + static_cast<double>(j) * width;
+    first_knot_above_[j] = static_cast<std::size_t>(std::upper_bound(y_.begin(), y_.end(), start) - y_.begin());
+  }
 }
 
 double WheelRailProfile::curvature(double y) const {

@@ -7,6 +7,8 @@
 // (wheel: z = r0 − r, the flange tip below; rail: 0 at the crown). SI inside; mm in the file.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,7 +39,17 @@ class WheelRailProfile {
   const std::string& name() const { return name_; }
 
   /// The spline at y (clamped to the table's range: a caller must stay inside it).
-  Point at(double y_m) const;
+  Point at(double y_m) const {
+    const double y = std::clamp(y_m, y_.front(), y_.back());
+    const std::size_t i = intervalOf(y);
+    const double h = y_[i + 1] - y_[i];
+    const double a = (y_[i + 1] - y) / h, b = (y - y_[i]) / h;
+    Point p;
+    p.z_m = a * z_[i] + b * z_[i + 1] + ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * h * h / 6.0;
+    p.slope = (z_[i + 1] - z_[i]) / h + ((1.0 - 3.0 * a * a) * m_[i] + (3.0 * b * b - 1.0) * m_[i + 1]) * h / 6.0;
+    p.second_1_per_m = a * m_[i] + b * m_[i + 1];
+    return p;
+  }
   double z(double y_m) const { return at(y_m).z_m; }
   /// Signed curvature z''/(1 + z'²)^(3/2) [1/m]: positive where the profile bends upwards
   /// (a wheel's convex flange tip, a concave rail groove), negative on a convex rail crown.
@@ -46,9 +58,24 @@ class WheelRailProfile {
  private:
   WheelRailProfile() = default;
   void buildSpline();
+  void buildKnotIndex();
+  /// The knot interval [y_i, y_i+1] the spline uses at y (y within the table): i = (the first
+  /// knot above y) − 1, held to 0 … n − 2, as a binary search finds it, from the bin of y in
+  /// O(1) (a bin is narrower than the closest knots, so the answer is its stored first knot
+  /// above the bin's start or the next one; the two checks also absorb the bin's rounding).
+  std::size_t intervalOf(double y) const {
+    const double x = (y - y_.front()) * inverse_bin_width_;
+    const double last_bin = static_cast<double>(first_knot_above_.size() - 1);
+    std::size_t i = first_knot_above_[x > 0.0 ? static_cast<std::size_t>(std::min(x, last_bin)) : 0];  // NaN: bin 0
+    while (i < y_.size() && y_[i] <= y) ++i;
+    while (i > 0 && y_[i - 1] > y) --i;
+    return std::clamp<std::size_t>(i, 1, y_.size() - 1) - 1;
+  }
 
   std::string name_;
   std::vector<double> y_, z_, m_;  // knots, heights, second derivatives at the knots
+  std::vector<std::size_t> first_knot_above_;  // per bin: the index of the first knot above the bin's start
+  double inverse_bin_width_ = 0.0;             // 1 / bin width [1/m]
 };
 
 }  // namespace locosim

@@ -36,9 +36,11 @@ Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
 /// The ridge between two points of one wheel's profile at a pose: the largest vertical gap over
 /// the profile between wheel coordinates u_a and u_b (ends included), sampled every 0.5 mm.
+/// `enough`: the scan may stop at the first sample at or above it and return that sample's gap
+/// (the ridge rule only asks whether the ridge lies below the vertical offset).
 constexpr double kRidgeStep_m = 5e-4;
 double largestGapBetween(const ContactGeometry& geometry, int side_sign, double y, double roll, double height,
-                         double u_a, double u_b) {
+                         double u_a, double u_b, double enough = std::numeric_limits<double>::infinity()) {
   const double lo = std::min(u_a, u_b), hi = std::max(u_a, u_b);
   const int steps = std::max(1, static_cast<int>(std::ceil((hi - lo) / kRidgeStep_m)));
   const double c = std::cos(roll), s = std::sin(roll);
@@ -46,6 +48,7 @@ double largestGapBetween(const ContactGeometry& geometry, int side_sign, double 
   for (int i = 0; i <= steps; ++i) {
     const double gap = geometry.verticalGap(side_sign, y, c, s, lo + (hi - lo) * i / steps) + height;
     if (std::isfinite(gap)) largest = std::max(largest, gap);
+    if (largest >= enough) break;
   }
   return largest;
 }
@@ -219,8 +222,9 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     // (docs/wheel_rail_contact.md, "Near-conformal contact").
     auto ridgeReductionOf = [&](const Candidate* c, int set_count) {
       if (set_count < 2 || !std::isfinite(c[0].gap) || !std::isfinite(c[1].gap)) return std::array<double, 2>{0.0, 0.0};
-      const double ridge_gap = largestGapBetween(table.geometry(), side == 0 ? 1 : -1, y, out.roll_rad, height,
-                                                 c[0].point->wheel_profile_y_m, c[1].point->wheel_profile_y_m);
+      const double ridge_gap =
+          largestGapBetween(table.geometry(), side == 0 ? 1 : -1, y, out.roll_rad, height, c[0].point->wheel_profile_y_m,
+                            c[1].point->wheel_profile_y_m, settings.vertical_offset_m[side]);
       return ridgeReduction(settings.vertical_offset_m[side], ridge_gap, c[0].gap, c[1].gap);
     };
     // The forces of one set of candidate points, scaled by its share, added to the wheel's.
