@@ -3,6 +3,7 @@
 #include "contact/contact_table.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -110,7 +111,68 @@ ContactGeometry::ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail,
       if (j + 1 < bins) m = std::max(m, top[j + 1]);
       if (std::isfinite(m)) rail_top_bound_[index][j] = m + 1e-6;
     }
+    buildRailChords(side);
   }
+}
+
+void ContactGeometry::buildRailChords(int side) {
+  // Per interval, the rail's sag below the chord sampled at kSamples + 1 points, plus what a
+  // smooth curve can hide between two samples (|z''|·h²/8, z'' from the samples' second
+  // differences, taken four times over) and 1 nm for Newton's tolerance and the rounding of
+  // the chord; an interval whose rail is steeper than kMaxSlope gets no bound (+inf).
+  constexpr int kSamples = 16;
+  constexpr double kMaxSlope = 3.0;
+  const int index = side > 0 ? 0 : 1;
+  const double y_min = rail_track_y_min_[index], y_max = rail_track_y_max_[index];
+  const auto intervals = static_cast<std::size_t>(std::max(1.0, std::ceil((y_max - y_min) / kRailChordStep_m)));
+  auto nodeY = [&](std::size_t j) { return std::min(y_max, y_min + static_cast<double>(j) * kRailChordStep_m); };
+  std::vector<double>& z = rail_chord_z_[index];
+  std::vector<double>& sag = rail_chord_sag_[index];
+  z.resize(intervals + 1);
+  sag.assign(intervals, kInf);
+  for (std::size_t j = 0; j <= intervals; ++j) z[j] = railHeightAt(side, nodeY(j), nullptr, nullptr);
+  for (std::size_t j = 0; j < intervals; ++j) {
+    const double y0 = nodeY(j), width = nodeY(j + 1) - y0;
+    if (!(width > 0.0) || !std::isfinite(z[j]) || !std::isfinite(z[j + 1])) continue;
+    const double h = width / kSamples;
+    std::array<double, kSamples + 1> sample{};
+    double largest_sag = -kInf, largest_slope = 0.0;
+    for (int k = 0; k <= kSamples; ++k) {
+      double slope = 0.0;
+      sample[k] = railHeightAt(side, std::min(y_max, y0 + k * h), &slope, nullptr);
+      largest_slope = std::max(largest_slope, std::abs(slope));
+      largest_sag = std::max(largest_sag, z[j] + (z[j + 1] - z[j]) * k / kSamples - sample[k]);
+    }
+    double second = 0.0;
+    for (int k = 1; k < kSamples; ++k)
+      second = std::max(second, std::abs(sample[k + 1] - 2.0 * sample[k] + sample[k - 1]) / (h * h));
+    if (!(largest_slope < kMaxSlope) || !std::isfinite(largest_sag) || !std::isfinite(second)) continue;
+    sag[j] = std::max(0.0, largest_sag) + 0.5 * second * h * h + 1e-9;
+  }
+}
+
+double ContactGeometry::railLowerBound(int side, double track_y) const {
+  const int index = side > 0 ? 0 : 1;
+  const std::vector<double>& z = rail_chord_z_[index];
+  const double x = (track_y - rail_track_y_min_[index]) / kRailChordStep_m;
+  const std::size_t j = x > 0.0 ? std::min(static_cast<std::size_t>(x), z.size() - 2) : 0;
+  const double sag = rail_chord_sag_[index][j];
+  if (!std::isfinite(sag)) return -kInf;
+  const double y0 = rail_track_y_min_[index] + static_cast<double>(j) * kRailChordStep_m;
+  const double y1 = std::min(rail_track_y_max_[index], y0 + kRailChordStep_m);
+  return z[j] + (z[j + 1] - z[j]) * (track_y - y0) / (y1 - y0) - sag;
+}
+
+double ContactGeometry::verticalGapUpperBound(int side, double y, double c, double s, double u) const {
+  // The wheel point as wheelGap places it, so that it is off the rail exactly where wheelGap says so.
+  const WheelRailProfile::Point w = wheel_.at(u);
+  const double ys = side * (geometry_.tapingLineHalfSpacing() + u);
+  const double zs = -geometry_.wheelRadius(side) + w.z_m;
+  const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
+  const int index = side > 0 ? 0 : 1;
+  if (Y < rail_track_y_min_[index] || Y > rail_track_y_max_[index]) return kInf;
+  const double rail = railLowerBound(side, Y);
+  return rail > -kInf ? Z - rail : std::numeric_limits<double>::max();
 }
 
 double ContactGeometry::railTopBound(int side, double track_y) const {

@@ -94,6 +94,11 @@ class ContactGeometry {
   double verticalGap(int side, double y, double cos_roll, double sin_roll, double u) const {
     return wheelGap(side, y, cos_roll, sin_roll, u, wheel_.at(u), nullptr);
   }
+  /// An upper bound of verticalGap (same arguments) from the rail's chords (railLowerBound):
+  /// +inf exactly where verticalGap is +inf (off the rail), the largest finite double where the
+  /// rail has no useful bound (its steep gauge face). Cheaper than the gap by the rail's Newton
+  /// search, so a caller after the largest of many gaps evaluates only those it may need.
+  double verticalGapUpperBound(int side, double y, double cos_roll, double sin_roll, double u) const;
   /// Rail placement: lateral position of each rail's profile origin from the track centre
   /// (left; the right is its mirror) and the height of the profile origin [m].
   double railOriginY() const { return rail_origin_y_; }
@@ -127,6 +132,13 @@ class ContactGeometry {
   static constexpr double kRailBinWidth_m = 2.5e-4;
   std::vector<double> rail_top_bound_[2];
   double railTopBound(int side, double track_y) const;
+  // A lower bound of each rail's height: its chords between nodes kRailChordStep_m apart in
+  // track y, each lowered by the most the rail sags below it in between (with margin; +inf
+  // where the rail is too steep for a bound).
+  static constexpr double kRailChordStep_m = 5e-5;
+  std::vector<double> rail_chord_z_[2], rail_chord_sag_[2];
+  void buildRailChords(int side);
+  double railLowerBound(int side, double track_y) const;
 };
 
 /// Equivalent conicity at amplitude ŷ by harmonic linearisation of Δr(y): for y = ŷ·sin θ,

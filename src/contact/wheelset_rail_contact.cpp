@@ -3,6 +3,7 @@
 #include "contact/wheelset_rail_contact.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -38,17 +39,39 @@ Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 /// the profile between wheel coordinates u_a and u_b (ends included), sampled every 0.5 mm.
 /// `enough`: the scan may stop at the first sample at or above it and return that sample's gap
 /// (the ridge rule only asks whether the ridge lies below the vertical offset).
+/// Each sample's gap has a cheap upper bound (ContactGeometry::verticalGapUpperBound); the
+/// exact gaps are evaluated in order of decreasing bound until no bound left exceeds the largest
+/// gap found, so the result is the largest sampled gap, to the bit, at two or three exact gaps.
 constexpr double kRidgeStep_m = 5e-4;
+constexpr int kRidgeBoundedSamples = 128;  // more samples than this (a ridge over 64 mm): all exact
 double largestGapBetween(const ContactGeometry& geometry, int side_sign, double y, double roll, double height,
                          double u_a, double u_b, double enough = std::numeric_limits<double>::infinity()) {
   const double lo = std::min(u_a, u_b), hi = std::max(u_a, u_b);
   const int steps = std::max(1, static_cast<int>(std::ceil((hi - lo) / kRidgeStep_m)));
   const double c = std::cos(roll), s = std::sin(roll);
   double largest = -std::numeric_limits<double>::infinity();
+  auto sampleAt = [&](int i) { return lo + (hi - lo) * i / steps; };
+  if (steps >= kRidgeBoundedSamples) {
+    for (int i = 0; i <= steps; ++i) {
+      const double gap = geometry.verticalGap(side_sign, y, c, s, sampleAt(i)) + height;
+      if (std::isfinite(gap)) largest = std::max(largest, gap);
+      if (largest >= enough) break;
+    }
+    return largest;
+  }
+  std::array<double, kRidgeBoundedSamples> bound;
   for (int i = 0; i <= steps; ++i) {
-    const double gap = geometry.verticalGap(side_sign, y, c, s, lo + (hi - lo) * i / steps) + height;
+    const double b = geometry.verticalGapUpperBound(side_sign, y, c, s, sampleAt(i));
+    bound[i] = std::isfinite(b) ? b + height : -std::numeric_limits<double>::infinity();  // off the rail: no gap
+  }
+  while (largest < enough) {
+    int next = 0;
+    for (int i = 1; i <= steps; ++i)
+      if (bound[i] > bound[next]) next = i;
+    if (!(bound[next] > largest)) break;  // no sample left can raise the largest gap
+    bound[next] = -std::numeric_limits<double>::infinity();
+    const double gap = geometry.verticalGap(side_sign, y, c, s, sampleAt(next)) + height;
     if (std::isfinite(gap)) largest = std::max(largest, gap);
-    if (largest >= enough) break;
   }
   return largest;
 }
