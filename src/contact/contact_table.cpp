@@ -119,48 +119,48 @@ void ContactGeometry::buildRailChords(int side) {
   // Per interval, the rail's sag below the chord sampled at kSamples + 1 points, plus what a
   // smooth curve can hide between two samples (|z''|·h²/8, z'' from the samples' second
   // differences, taken four times over) and 1 nm for Newton's tolerance and the rounding of
-  // the chord; an interval whose rail is steeper than kMaxSlope gets no bound (+inf).
+  // the chord; an interval whose rail is steeper than kMaxSlope gets no bound.
   constexpr int kSamples = 16;
   constexpr double kMaxSlope = 3.0;
   const int index = side > 0 ? 0 : 1;
   const double y_min = rail_track_y_min_[index], y_max = rail_track_y_max_[index];
   const auto intervals = static_cast<std::size_t>(std::max(1.0, std::ceil((y_max - y_min) / kRailChordStep_m)));
   auto nodeY = [&](std::size_t j) { return std::min(y_max, y_min + static_cast<double>(j) * kRailChordStep_m); };
-  std::vector<double>& z = rail_chord_z_[index];
-  std::vector<double>& sag = rail_chord_sag_[index];
-  z.resize(intervals + 1);
-  sag.assign(intervals, kInf);
+  std::vector<double> z(intervals + 1);
   for (std::size_t j = 0; j <= intervals; ++j) z[j] = railHeightAt(side, nodeY(j), nullptr, nullptr);
+  std::vector<RailChord>& chords = rail_chords_[index];
+  chords.assign(intervals, RailChord{});
   for (std::size_t j = 0; j < intervals; ++j) {
     const double y0 = nodeY(j), width = nodeY(j + 1) - y0;
+    RailChord& chord = chords[j];
+    chord.y0 = y0;
+    chord.base = -kInf;
     if (!(width > 0.0) || !std::isfinite(z[j]) || !std::isfinite(z[j + 1])) continue;
+    chord.slope = (z[j + 1] - z[j]) / width;
     const double h = width / kSamples;
     std::array<double, kSamples + 1> sample{};
     double largest_sag = -kInf, largest_slope = 0.0;
     for (int k = 0; k <= kSamples; ++k) {
       double slope = 0.0;
-      sample[k] = railHeightAt(side, std::min(y_max, y0 + k * h), &slope, nullptr);
+      const double at = std::min(y_max, y0 + k * h);
+      sample[k] = railHeightAt(side, at, &slope, nullptr);
       largest_slope = std::max(largest_slope, std::abs(slope));
-      largest_sag = std::max(largest_sag, z[j] + (z[j + 1] - z[j]) * k / kSamples - sample[k]);
+      largest_sag = std::max(largest_sag, z[j] + chord.slope * (at - y0) - sample[k]);
     }
     double second = 0.0;
     for (int k = 1; k < kSamples; ++k)
       second = std::max(second, std::abs(sample[k + 1] - 2.0 * sample[k] + sample[k - 1]) / (h * h));
     if (!(largest_slope < kMaxSlope) || !std::isfinite(largest_sag) || !std::isfinite(second)) continue;
-    sag[j] = std::max(0.0, largest_sag) + 0.5 * second * h * h + 1e-9;
+    chord.base = z[j] - (std::max(0.0, largest_sag) + 0.5 * second * h * h + 1e-9);
   }
 }
 
 double ContactGeometry::railLowerBound(int side, double track_y) const {
   const int index = side > 0 ? 0 : 1;
-  const std::vector<double>& z = rail_chord_z_[index];
-  const double x = (track_y - rail_track_y_min_[index]) / kRailChordStep_m;
-  const std::size_t j = x > 0.0 ? std::min(static_cast<std::size_t>(x), z.size() - 2) : 0;
-  const double sag = rail_chord_sag_[index][j];
-  if (!std::isfinite(sag)) return -kInf;
-  const double y0 = rail_track_y_min_[index] + static_cast<double>(j) * kRailChordStep_m;
-  const double y1 = std::min(rail_track_y_max_[index], y0 + kRailChordStep_m);
-  return z[j] + (z[j + 1] - z[j]) * (track_y - y0) / (y1 - y0) - sag;
+  const std::vector<RailChord>& chords = rail_chords_[index];
+  const double x = (track_y - rail_track_y_min_[index]) * (1.0 / kRailChordStep_m);
+  const RailChord& chord = chords[x > 0.0 ? std::min(static_cast<std::size_t>(x), chords.size() - 1) : 0];
+  return chord.base + chord.slope * (track_y - chord.y0);  // −inf where there is no bound
 }
 
 double ContactGeometry::verticalGapUpperBound(int side, double y, double c, double s, double u) const {

@@ -136,7 +136,12 @@ class ContactGeometry {
   // track y, each lowered by the most the rail sags below it in between (with margin; +inf
   // where the rail is too steep for a bound).
   static constexpr double kRailChordStep_m = 5e-5;
-  std::vector<double> rail_chord_z_[2], rail_chord_sag_[2];
+  struct RailChord {
+    double y0 = 0.0;     // the interval's start [m]
+    double base = 0.0;   // the chord's height there, lowered by the sag [m]; −inf: no bound
+    double slope = 0.0;  // the chord's dz/dy [1]
+  };
+  std::vector<RailChord> rail_chords_[2];
   void buildRailChords(int side);
   double railLowerBound(int side, double track_y) const;
 };

@@ -113,30 +113,49 @@ WheelsetContactTable::WheelsetContactTable(const ContactGeometry& geometry, doub
   build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+void WheelsetContactTable::bracket(double y, std::size_t& i, double& t) const {
+  const double x = (y + half_range_m_) / step_m_;
+  i = static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, static_cast<double>(entries_.size() - 2)));
+  t = std::clamp(x - static_cast<double>(i), 0.0, 1.0);
+}
+
+void WheelsetContactTable::interpolatePoints(std::size_t i, double t, int side,
+                                             std::array<TableContactPoint, 2>& out) const {
+  const TableEntry& p = entries_[i];
+  const TableEntry& q = entries_[i + 1];
+  const TableEntry& nearer = t < 0.5 ? p : q;
+  for (int k = 0; k < 2; ++k) {
+    const TableContactPoint& a = p.points[side][k];
+    const TableContactPoint& b = q.points[side][k];
+    if (a.present && b.present && std::abs(a.wheel_profile_y_m - b.wheel_profile_y_m) < kMaxInterpolatedMove_m) {
+      out[k] = blend(a, b, t);
+    } else {
+      out[k] = nearer.points[side][k];
+    }
+  }
+}
+
 bool WheelsetContactTable::lookup(double y, TableEntry& out) const {
   if (!(std::abs(y) <= half_range_m_)) return false;
-  const double x = (y + half_range_m_) / step_m_;
-  std::size_t i = static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, static_cast<double>(entries_.size() - 2)));
-  const double t = std::clamp(x - static_cast<double>(i), 0.0, 1.0);
+  std::size_t i = 0;
+  double t = 0.0;
+  bracket(y, i, t);
   const TableEntry& p = entries_[i];
   const TableEntry& q = entries_[i + 1];
   out.lateral_displacement_m = y;
   out.roll_rad = p.roll_rad + t * (q.roll_rad - p.roll_rad);
   out.axle_height_m = p.axle_height_m + t * (q.axle_height_m - p.axle_height_m);
   out.delta_r_m = p.delta_r_m + t * (q.delta_r_m - p.delta_r_m);
-  const TableEntry& nearer = t < 0.5 ? p : q;
-  for (int side = 0; side < 2; ++side) {
-    for (int k = 0; k < 2; ++k) {
-      const TableContactPoint& a = p.points[side][k];
-      const TableContactPoint& b = q.points[side][k];
-      if (a.present && b.present &&
-          std::abs(a.wheel_profile_y_m - b.wheel_profile_y_m) < kMaxInterpolatedMove_m) {
-        out.points[side][k] = blend(a, b, t);
-      } else {
-        out.points[side][k] = nearer.points[side][k];
-      }
-    }
-  }
+  for (int side = 0; side < 2; ++side) interpolatePoints(i, t, side, out.points[side]);
+  return true;
+}
+
+bool WheelsetContactTable::lookupPoints(double y, int side, std::array<TableContactPoint, 2>& out) const {
+  if (!(std::abs(y) <= half_range_m_)) return false;
+  std::size_t i = 0;
+  double t = 0.0;
+  bracket(y, i, t);
+  interpolatePoints(i, t, side, out);
   return true;
 }
 

@@ -48,6 +48,8 @@ class WheelsetContactTable {
   /// point is present at both neighbours and moves < 1 mm on the wheel between them, else the
   /// nearer entry's point. False if |y| > half range.
   bool lookup(double lateral_displacement_m, TableEntry& out) const;
+  /// The same for one wheel's two points only (`side` 0 left, 1 right), as lookup gives them.
+  bool lookupPoints(double lateral_displacement_m, int side, std::array<TableContactPoint, 2>& out) const;
 
   double halfRange_m() const { return half_range_m_; }
   double step_m() const { return step_m_; }
@@ -65,6 +67,11 @@ class WheelsetContactTable {
   static void semiAxesAt(const TableContactPoint& p, double reference_load_N, double load_N, double& a, double& b);
 
  private:
+  /// The entries i and i + 1 around y and the fraction t of the way from one to the other.
+  void bracket(double y, std::size_t& i, double& t) const;
+  /// One side's points between entries i and i + 1 at fraction t.
+  void interpolatePoints(std::size_t i, double t, int side, std::array<TableContactPoint, 2>& out) const;
+
   ContactGeometry geometry_;
   HertzMaterial material_;
   std::vector<TableEntry> entries_;

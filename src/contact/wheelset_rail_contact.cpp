@@ -143,8 +143,8 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         rails ? wheelset_lateral_rate - chainage_rate * rails->lateral_slope[side] : wheelset_lateral_rate;
     const double height_rate =
         rails ? wheelset_height_rate - chainage_rate * rails->vertical_slope[side] : wheelset_height_rate;
-    TableEntry entry;
-    if (!table.lookup(y, entry)) {
+    std::array<TableContactPoint, 2> interpolated;  // the table's points of this wheel at y
+    if (!table.lookupPoints(y, side, interpolated)) {
       std::ostringstream msg;
       msg << "wheelset beyond the contact table (|y| = " << std::abs(y) * 1e3 << " mm > "
           << table.halfRange_m() * 1e3 << " mm";
@@ -178,7 +178,7 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         else if (distance < candidates[c].node_distance) candidates[c] = {&p, distance, 0.0};
       }
     for (int c = 0; c < count; ++c) {
-      for (const TableContactPoint& e : entry.points[side])
+      for (const TableContactPoint& e : interpolated)
         if (e.present && std::abs(e.wheel_profile_y_m - candidates[c].point->wheel_profile_y_m) < 1e-3) {
           candidates[c].point = &e;
           break;

@@ -15,7 +15,8 @@ const TrackFrame& TrackFollower::follow(const SimTK::Vec3& point) {
     if (!(s_ >= 0.0 && s_ <= track_->length()))
       throw SimulationError("the vehicle has left the designed track (chainage " + messageNumber(s_) +
                             " m outside 0 … " + messageNumber(track_->length()) + " m)");
-    frame_ = track_->frame(s_);
+    // The frame at the chainage of the last answer is still the one held (a pure function of s).
+    if (iteration > 0 || frame_.s_m != s_) frame_ = track_->frame(s_);
     // Foot of the point: (p − c(s))·t = 0. d/ds of it = −|c'| + (p − c)·t' with t' = κ·l (plan).
     const Eigen::Vector3d d = p - frame_.position;
     const double residual = d.dot(frame_.tangent());
