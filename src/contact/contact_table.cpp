@@ -135,23 +135,29 @@ void ContactGeometry::buildRailChords(int side) {
     RailChord& chord = chords[j];
     chord.y0 = y0;
     chord.base = -kInf;
+    chord.top = kInf;
     if (!(width > 0.0) || !std::isfinite(z[j]) || !std::isfinite(z[j + 1])) continue;
     chord.slope = (z[j + 1] - z[j]) / width;
     const double h = width / kSamples;
     std::array<double, kSamples + 1> sample{};
-    double largest_sag = -kInf, largest_slope = 0.0;
+    double largest_sag = -kInf, largest_rise = -kInf, largest_slope = 0.0;
     for (int k = 0; k <= kSamples; ++k) {
       double slope = 0.0;
       const double at = std::min(y_max, y0 + k * h);
       sample[k] = railHeightAt(side, at, &slope, nullptr);
       largest_slope = std::max(largest_slope, std::abs(slope));
       largest_sag = std::max(largest_sag, z[j] + chord.slope * (at - y0) - sample[k]);
+      largest_rise = std::max(largest_rise, sample[k] - (z[j] + chord.slope * (at - y0)));
     }
     double second = 0.0;
     for (int k = 1; k < kSamples; ++k)
       second = std::max(second, std::abs(sample[k + 1] - 2.0 * sample[k] + sample[k - 1]) / (h * h));
-    if (!(largest_slope < kMaxSlope) || !std::isfinite(largest_sag) || !std::isfinite(second)) continue;
-    chord.base = z[j] - (std::max(0.0, largest_sag) + 0.5 * second * h * h + 1e-9);
+    if (!(largest_slope < kMaxSlope) || !std::isfinite(largest_sag) || !std::isfinite(largest_rise) ||
+        !std::isfinite(second))
+      continue;
+    const double between_samples = 0.5 * second * h * h + 1e-9;
+    chord.base = z[j] - (std::max(0.0, largest_sag) + between_samples);
+    chord.top = z[j] + std::max(0.0, largest_rise) + between_samples;
   }
 }
 
@@ -161,6 +167,15 @@ double ContactGeometry::railLowerBound(int side, double track_y) const {
   const double x = (track_y - rail_track_y_min_[index]) * (1.0 / kRailChordStep_m);
   const RailChord& chord = chords[x > 0.0 ? std::min(static_cast<std::size_t>(x), chords.size() - 1) : 0];
   return chord.base + chord.slope * (track_y - chord.y0);  // −inf where there is no bound
+}
+
+double ContactGeometry::railUpperBound(int side, double track_y) const {
+  const int index = side > 0 ? 0 : 1;
+  if (track_y < rail_track_y_min_[index] || track_y > rail_track_y_max_[index]) return kInf;  // off the rail
+  const std::vector<RailChord>& chords = rail_chords_[index];
+  const double x = (track_y - rail_track_y_min_[index]) * (1.0 / kRailChordStep_m);
+  const RailChord& chord = chords[x > 0.0 ? std::min(static_cast<std::size_t>(x), chords.size() - 1) : 0];
+  return chord.top < kInf ? chord.top + chord.slope * (track_y - chord.y0) : railTopBound(side, track_y);
 }
 
 double ContactGeometry::verticalGapUpperBound(int side, double y, double c, double s, double u) const {
@@ -274,7 +289,7 @@ ContactGeometry::Search ContactGeometry::searchSide(int side, double y, double r
   for (std::size_t i = 0; i < k.size(); ++i) {
     const double ys = side * (B + k[i]), zs = -r0 + wheel_knot_points_[i].z_m;
     const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
-    lower[i] = Z - railTopBound(side, Y);
+    lower[i] = Z - railUpperBound(side, Y);
     if (lower[i] < lower[most_promising]) most_promising = i;
   }
   const double skip_margin = geometry_.second_contact_tolerance_m + 1e-6;

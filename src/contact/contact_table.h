@@ -132,15 +132,19 @@ class ContactGeometry {
   static constexpr double kRailBinWidth_m = 2.5e-4;
   std::vector<double> rail_top_bound_[2];
   double railTopBound(int side, double track_y) const;
-  // A lower bound of each rail's height: its chords between nodes kRailChordStep_m apart in
-  // track y, each lowered by the most the rail sags below it in between (with margin; +inf
-  // where the rail is too steep for a bound).
+  // Bounds of each rail's height: its chords between nodes kRailChordStep_m apart in track y,
+  // each lowered by the most the rail sags below it in between and raised by the most it rises
+  // above it (with margin; none where the rail is too steep for a bound).
   static constexpr double kRailChordStep_m = 5e-5;
   struct RailChord {
     double y0 = 0.0;     // the interval's start [m]
     double base = 0.0;   // the chord's height there, lowered by the sag [m]; −inf: no bound
+    double top = 0.0;    // the chord's height there, raised by the rail's rise above it [m]; +inf: no bound
     double slope = 0.0;  // the chord's dz/dy [1]
   };
+  /// An upper bound of the rail's height at track y: the chord's, the bins' where the chord has
+  /// none; +inf off the rail.
+  double railUpperBound(int side, double track_y) const;
   std::vector<RailChord> rail_chords_[2];
   void buildRailChords(int side);
   double railLowerBound(int side, double track_y) const;
