@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/errors.h"
 
@@ -26,6 +28,31 @@ double curvatureRatio(double k) {
   if (e < 1e-3) return 1.0 + 0.75 * e * e;  // series in e², K − E cancels below 1e-3
   const double K = std::comp_ellint_1(e), E = std::comp_ellint_2(e);
   return (E / (k * k) - K) / (K - E);
+}
+
+// A bracket (below, above) of ln k where curvatureRatio(k) = ratio, found by the secant method
+// from Hertz's k ≈ ratio^(−2/3) and kept only if the ratio is clearly larger at `below` and
+// clearly smaller at `above` (by far more than the integrals' rounding, so that every ln k
+// outside it compares as the falling curvatureRatio says); (−inf, +inf) otherwise, and for a
+// ratio within 10⁻⁴ of 1 (whose root lies near the series branch of curvatureRatio).
+std::pair<double, double> rootBracket(double ratio) {
+  constexpr double kHalfWidth = 1e-10;  // of the bracket in ln k
+  constexpr double kClear = 1e-12;      // relative margin of the ratio at its ends
+  const std::pair<double, double> none{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  auto excess = [ratio](double x) { return curvatureRatio(std::exp(x)) - ratio; };
+  if (!(ratio > 1.0 + 1e-4) || !std::isfinite(ratio)) return none;
+  double x0 = -(2.0 / 3.0) * std::log(ratio), x1 = 0.98 * x0;
+  double f0 = excess(x0), f1 = excess(x1);
+  for (int it = 0; it < 30 && std::abs(x1 - x0) > 0.1 * kHalfWidth && f1 != f0 && std::isfinite(f1); ++it) {
+    const double x2 = std::min(-1e-300, x1 - f1 * (x1 - x0) / (f1 - f0));
+    x0 = x1;
+    f0 = f1;
+    x1 = x2;
+    f1 = excess(x1);
+  }
+  const double below = x1 - kHalfWidth, above = x1 + kHalfWidth;
+  if (!(above < 0.0) || !(excess(below) > kClear * ratio) || !(excess(above) < -kClear * ratio)) return none;
+  return {below, above};
 }
 
 }  // namespace
@@ -59,10 +86,14 @@ HertzPatch hertzContact(const RelativeCurvatures& c, double N, const HertzMateri
   // Minor/major ratio k in (0, 1]: curvatureRatio(k) decreases from ∞ to 1; bisection in ln k.
   double k = 1.0;
   if (ratio > 1.0 + 1e-14) {
+    const auto [below, above] = rootBracket(ratio);
     double lo = std::log(1e-8), hi = 0.0;
     for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (curvatureRatio(std::exp(mid)) > ratio ? lo : hi) = mid;
+      // Outside the bracket of the root the comparison's outcome is known (curvatureRatio falls
+      // with k); only the midpoints inside it need the elliptic integrals.
+      const bool larger = mid <= below ? true : mid >= above ? false : curvatureRatio(std::exp(mid)) > ratio;
+      (larger ? lo : hi) = mid;
     }
     k = std::exp(0.5 * (lo + hi));
   }
