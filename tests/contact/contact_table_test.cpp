@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -160,6 +161,31 @@ TEST(ContactTable, S1002Uic60IsSymmetric) {
     EXPECT_NEAR(p.roll_rad, -m.roll_rad, 1e-12) << y;
     EXPECT_NEAR(p.left.first.track_y_m, -m.right.first.track_y_m, 1e-10) << y;
   }
+}
+
+// The bound a scan for the largest gap prunes with: never below the exact gap anywhere on either
+// wheel at any pose, infinite exactly where the wheel point is off its rail, and within 1 µm of
+// the gap wherever the rail has a bound (so that it prunes at all).
+TEST(ContactTable, S1002Uic60GapUpperBoundHoldsEverywhereAndIsTight) {
+  const ContactGeometry geo = standardPair();
+  int bounded = 0, compared = 0;
+  for (int side : {+1, -1})
+    for (double roll : {-0.01, 0.0, 0.004})
+      for (int i = -24; i <= 24; ++i) {
+        const double y = i * 5e-4, c = std::cos(roll), s = std::sin(roll);
+        for (double u = -0.068; u <= 0.059; u += 3.7e-4) {
+          const double gap = geo.verticalGap(side, y, c, s, u);
+          const double bound = geo.verticalGapUpperBound(side, y, c, s, u);
+          ASSERT_EQ(std::isinf(gap), std::isinf(bound)) << side << " " << y << " " << roll << " " << u;
+          if (std::isinf(gap)) continue;
+          ++compared;
+          ASSERT_GE(bound, gap) << side << " " << y << " " << roll << " " << u;
+          if (bound == std::numeric_limits<double>::max()) continue;  // the steep gauge face: no bound
+          ++bounded;
+          EXPECT_LT(bound - gap, 1e-6) << side << " " << y << " " << roll << " " << u;
+        }
+      }
+  EXPECT_GT(bounded, compared / 2);
 }
 
 TEST(ContactTable, S1002Uic60RollingRadiusAtCentre) {
