@@ -179,12 +179,18 @@ double ContactGeometry::railUpperBound(int side, double track_y) const {
 }
 
 double ContactGeometry::verticalGapUpperBound(int side, double y, double c, double s, double u) const {
-  // The wheel point as wheelGap places it, so that it is off the rail exactly where wheelGap says so.
-  const WheelRailProfile::Point w = wheel_.at(u);
+  // The wheel point as wheelGap places it, its height from the spline's cubic (within 10⁻¹⁶ m,
+  // which the chords' 1 nm margin covers); within 1 pm of a rail end, where the point's side
+  // of it must be wheelGap's, from the exact height.
   const double ys = side * (geometry_.tapingLineHalfSpacing() + u);
-  const double zs = -geometry_.wheelRadius(side) + w.z_m;
-  const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
+  double zs = -geometry_.wheelRadius(side) + wheel_.heightNear(u);
+  double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
   const int index = side > 0 ? 0 : 1;
+  if (std::abs(Y - rail_track_y_min_[index]) < 1e-12 || std::abs(Y - rail_track_y_max_[index]) < 1e-12) {
+    zs = -geometry_.wheelRadius(side) + wheel_.at(u).z_m;
+    Y = y + c * ys - s * zs;
+    Z = s * ys + c * zs;
+  }
   if (Y < rail_track_y_min_[index] || Y > rail_track_y_max_[index]) return kInf;
   const double rail = railLowerBound(side, Y);
   return rail > -kInf ? Z - rail : std::numeric_limits<double>::max();

@@ -135,6 +135,14 @@ void WheelRailProfile::buildKnotIndex() {
     const double start = y_.front() + static_cast<double>(j) * width;
     first_knot_above_[j] = static_cast<std::size_t>(std::upper_bound(y_.begin(), y_.end(), start) - y_.begin());
   }
+  cubic_.assign(4 * (y_.size() - 1), 0.0);
+  for (std::size_t i = 0; i + 1 < y_.size(); ++i) {
+    const double h = y_[i + 1] - y_[i];
+    cubic_[4 * i] = z_[i];
+    cubic_[4 * i + 1] = (z_[i + 1] - z_[i]) / h - h * (2.0 * m_[i] + m_[i + 1]) / 6.0;
+    cubic_[4 * i + 2] = 0.5 * m_[i];
+    cubic_[4 * i + 3] = (m_[i + 1] - m_[i]) / (6.0 * h);
+  }
 }
 
 double WheelRailProfile::curvature(double y) const {

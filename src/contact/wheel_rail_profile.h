@@ -51,6 +51,15 @@ class WheelRailProfile {
     return p;
   }
   double z(double y_m) const { return at(y_m).z_m; }
+  /// The same height from the interval's cubic in powers of (y − y_i), within a few 10⁻¹⁷ m of
+  /// at(y).z_m but not to the bit (for bounds that carry a margin); cheaper by at()'s divisions.
+  double heightNear(double y_m) const {
+    const double y = std::clamp(y_m, y_.front(), y_.back());
+    const std::size_t i = intervalOf(y);
+    const double t = y - y_[i];
+    const double* c = &cubic_[4 * i];
+    return c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+  }
   /// Signed curvature z''/(1 + z'²)^(3/2) [1/m]: positive where the profile bends upwards
   /// (a wheel's convex flange tip, a concave rail groove), negative on a convex rail crown.
   double curvature(double y_m) const;
@@ -75,6 +84,7 @@ class WheelRailProfile {
   std::string name_;
   std::vector<double> y_, z_, m_;  // knots, heights, second derivatives at the knots
   std::vector<std::size_t> first_knot_above_;  // per bin: the index of the first knot above the bin's start
+  std::vector<double> cubic_;                  // per interval: the spline's coefficients of (y − y_i)^0…3
   double inverse_bin_width_ = 0.0;             // 1 / bin width [1/m]
 };
 
