@@ -3,6 +3,7 @@
 #include "contact/contact_table.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -40,6 +41,12 @@ ContactGeometry::ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail,
     throw ConfigError("wheelset/track geometry: radius, gauge and flange-back spacing must be "
                       "positive, the rail inclination below 0.2 rad, the gauge depth >= 0");
   }
+  for (int side : {+1, -1}) {
+    const double th = side * a;
+    rail_cos_[side > 0 ? 0 : 1] = std::cos(th);
+    rail_sin_[side > 0 ? 0 : 1] = std::sin(th);
+  }
+  inclination_cos_ = std::cos(a);
   // Height: the inclined rail's highest point at z = 0 (maximum of sin a·v + cos a·z_r(v)).
   auto height = [&](double v) { return std::sin(a) * v + std::cos(a) * rail_.z(v); };
   auto dheight = [&](double v) { return std::sin(a) + std::cos(a) * rail_.at(v).slope; };
@@ -104,7 +111,89 @@ ContactGeometry::ContactGeometry(WheelRailProfile wheel, WheelRailProfile rail,
       if (j + 1 < bins) m = std::max(m, top[j + 1]);
       if (std::isfinite(m)) rail_top_bound_[index][j] = m + 1e-6;
     }
+    buildRailChords(side);
   }
+}
+
+void ContactGeometry::buildRailChords(int side) {
+  // Per interval, the rail's sag below the chord sampled at kSamples + 1 points, plus what a
+  // smooth curve can hide between two samples (|z''|·h²/8, z'' from the samples' second
+  // differences, taken four times over) and 1 nm for Newton's tolerance and the rounding of
+  // the chord; an interval whose rail is steeper than kMaxSlope gets no bound.
+  constexpr int kSamples = 16;
+  constexpr double kMaxSlope = 3.0;
+  const int index = side > 0 ? 0 : 1;
+  const double y_min = rail_track_y_min_[index], y_max = rail_track_y_max_[index];
+  const auto intervals = static_cast<std::size_t>(std::max(1.0, std::ceil((y_max - y_min) / kRailChordStep_m)));
+  auto nodeY = [&](std::size_t j) { return std::min(y_max, y_min + static_cast<double>(j) * kRailChordStep_m); };
+  std::vector<double> z(intervals + 1);
+  for (std::size_t j = 0; j <= intervals; ++j) z[j] = railHeightAt(side, nodeY(j), nullptr, nullptr);
+  std::vector<RailChord>& chords = rail_chords_[index];
+  chords.assign(intervals, RailChord{});
+  for (std::size_t j = 0; j < intervals; ++j) {
+    const double y0 = nodeY(j), width = nodeY(j + 1) - y0;
+    RailChord& chord = chords[j];
+    chord.y0 = y0;
+    chord.base = -kInf;
+    chord.top = kInf;
+    if (!(width > 0.0) || !std::isfinite(z[j]) || !std::isfinite(z[j + 1])) continue;
+    chord.slope = (z[j + 1] - z[j]) / width;
+    const double h = width / kSamples;
+    std::array<double, kSamples + 1> sample{};
+    double largest_sag = -kInf, largest_rise = -kInf, largest_slope = 0.0;
+    for (int k = 0; k <= kSamples; ++k) {
+      double slope = 0.0;
+      const double at = std::min(y_max, y0 + k * h);
+      sample[k] = railHeightAt(side, at, &slope, nullptr);
+      largest_slope = std::max(largest_slope, std::abs(slope));
+      largest_sag = std::max(largest_sag, z[j] + chord.slope * (at - y0) - sample[k]);
+      largest_rise = std::max(largest_rise, sample[k] - (z[j] + chord.slope * (at - y0)));
+    }
+    double second = 0.0;
+    for (int k = 1; k < kSamples; ++k)
+      second = std::max(second, std::abs(sample[k + 1] - 2.0 * sample[k] + sample[k - 1]) / (h * h));
+    if (!(largest_slope < kMaxSlope) || !std::isfinite(largest_sag) || !std::isfinite(largest_rise) ||
+        !std::isfinite(second))
+      continue;
+    const double between_samples = 0.5 * second * h * h + 1e-9;
+    chord.base = z[j] - (std::max(0.0, largest_sag) + between_samples);
+    chord.top = z[j] + std::max(0.0, largest_rise) + between_samples;
+  }
+}
+
+double ContactGeometry::railLowerBound(int side, double track_y) const {
+  const int index = side > 0 ? 0 : 1;
+  const std::vector<RailChord>& chords = rail_chords_[index];
+  const double x = (track_y - rail_track_y_min_[index]) * (1.0 / kRailChordStep_m);
+  const RailChord& chord = chords[x > 0.0 ? std::min(static_cast<std::size_t>(x), chords.size() - 1) : 0];
+  return chord.base + chord.slope * (track_y - chord.y0);  // −inf where there is no bound
+}
+
+double ContactGeometry::railUpperBound(int side, double track_y) const {
+  const int index = side > 0 ? 0 : 1;
+  if (track_y < rail_track_y_min_[index] || track_y > rail_track_y_max_[index]) return kInf;  // off the rail
+  const std::vector<RailChord>& chords = rail_chords_[index];
+  const double x = (track_y - rail_track_y_min_[index]) * (1.0 / kRailChordStep_m);
+  const RailChord& chord = chords[x > 0.0 ? std::min(static_cast<std::size_t>(x), chords.size() - 1) : 0];
+  return chord.top < kInf ? chord.top + chord.slope * (track_y - chord.y0) : railTopBound(side, track_y);
+}
+
+double ContactGeometry::verticalGapUpperBound(int side, double y, double c, double s, double u) const {
+  // The wheel point as wheelGap places it, its height from the spline's cubic (within 10⁻¹⁶ m,
+  // which the chords' 1 nm margin covers); within 1 pm of a rail end, where the point's side
+  // of it must be wheelGap's, from the exact height.
+  const double ys = side * (geometry_.tapingLineHalfSpacing() + u);
+  double zs = -geometry_.wheelRadius(side) + wheel_.heightNear(u);
+  double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
+  const int index = side > 0 ? 0 : 1;
+  if (std::abs(Y - rail_track_y_min_[index]) < 1e-12 || std::abs(Y - rail_track_y_max_[index]) < 1e-12) {
+    zs = -geometry_.wheelRadius(side) + wheel_.at(u).z_m;
+    Y = y + c * ys - s * zs;
+    Z = s * ys + c * zs;
+  }
+  if (Y < rail_track_y_min_[index] || Y > rail_track_y_max_[index]) return kInf;
+  const double rail = railLowerBound(side, Y);
+  return rail > -kInf ? Z - rail : std::numeric_limits<double>::max();
 }
 
 double ContactGeometry::railTopBound(int side, double track_y) const {
@@ -118,9 +207,9 @@ double ContactGeometry::railTopBound(int side, double track_y) const {
 
 void ContactGeometry::railTrackPoint(int side, double v, double* y, double* z, double* dy,
                                      double* dz) const {
-  const double th = side * geometry_.rail_inclination_rad;
   const WheelRailProfile::Point p = rail_.at(v);
-  const double c = std::cos(th), s = std::sin(th), a = side * v;
+  const int index = side > 0 ? 0 : 1;
+  const double c = rail_cos_[index], s = rail_sin_[index], a = side * v;
   *y = side * rail_origin_y_ + c * a - s * p.z_m;
   *z = rail_origin_z_ + s * a + c * p.z_m;
   *dy = c * side - s * p.slope;
@@ -137,7 +226,7 @@ double ContactGeometry::railHeightAt(int side, double track_y, double* dz_dy, do
   }
   // Start: the upright rail's v, plus the offset the inclination gave at a nearby point (a
   // scan's previous knot) if the caller passes one.
-  const double upright = side * (track_y - side * rail_origin_y_) / std::cos(geometry_.rail_inclination_rad);
+  const double upright = side * (track_y - side * rail_origin_y_) / inclination_cos_;
   double v = std::clamp(upright + (v_offset ? *v_offset : 0.0), rail_.yMin(), rail_.yMax());
   double y = 0, z = 0, dy = 1, dz = 0;
   for (int it = 0; it < 50; ++it) {
@@ -206,7 +295,7 @@ ContactGeometry::Search ContactGeometry::searchSide(int side, double y, double r
   for (std::size_t i = 0; i < k.size(); ++i) {
     const double ys = side * (B + k[i]), zs = -r0 + wheel_knot_points_[i].z_m;
     const double Y = y + c * ys - s * zs, Z = s * ys + c * zs;
-    lower[i] = Z - railTopBound(side, Y);
+    lower[i] = Z - railUpperBound(side, Y);
     if (lower[i] < lower[most_promising]) most_promising = i;
   }
   const double skip_margin = geometry_.second_contact_tolerance_m + 1e-6;

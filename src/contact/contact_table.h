@@ -94,6 +94,11 @@ class ContactGeometry {
   double verticalGap(int side, double y, double cos_roll, double sin_roll, double u) const {
     return wheelGap(side, y, cos_roll, sin_roll, u, wheel_.at(u), nullptr);
   }
+  /// An upper bound of verticalGap (same arguments) from the rail's chords (railLowerBound):
+  /// +inf exactly where verticalGap is +inf (off the rail), the largest finite double where the
+  /// rail has no useful bound (its steep gauge face). Cheaper than the gap by the rail's Newton
+  /// search, so a caller after the largest of many gaps evaluates only those it may need.
+  double verticalGapUpperBound(int side, double y, double cos_roll, double sin_roll, double u) const;
   /// Rail placement: lateral position of each rail's profile origin from the track centre
   /// (left; the right is its mirror) and the height of the profile origin [m].
   double railOriginY() const { return rail_origin_y_; }
@@ -118,12 +123,31 @@ class ContactGeometry {
   WheelRailProfile wheel_, rail_;
   WheelsetTrackGeometry geometry_;
   double rail_origin_y_ = 0.0, rail_origin_z_ = 0.0;
+  // The rails' inclination: cosine and sine of ±a for [left, right] (each rail turned by
+  // side·a), and cos a; fixed for the geometry, so not evaluated again at every rail point.
+  double rail_cos_[2] = {1.0, 1.0}, rail_sin_[2] = {0.0, 0.0}, inclination_cos_ = 1.0;
   std::vector<WheelRailProfile::Point> wheel_knot_points_;  // the wheel spline at its knots
   double rail_track_y_min_[2] = {0.0, 0.0}, rail_track_y_max_[2] = {0.0, 0.0};  // [left, right]
   // An upper bound of each rail's height over bins of track y (the scan's lower bound of the gap).
   static constexpr double kRailBinWidth_m = 2.5e-4;
   std::vector<double> rail_top_bound_[2];
   double railTopBound(int side, double track_y) const;
+  // Bounds of each rail's height: its chords between nodes kRailChordStep_m apart in track y,
+  // each lowered by the most the rail sags below it in between and raised by the most it rises
+  // above it (with margin; none where the rail is too steep for a bound).
+  static constexpr double kRailChordStep_m = 5e-5;
+  struct RailChord {
+    double y0 = 0.0;     // the interval's start [m]
+    double base = 0.0;   // the chord's height there, lowered by the sag [m]; −inf: no bound
+    double top = 0.0;    // the chord's height there, raised by the rail's rise above it [m]; +inf: no bound
+    double slope = 0.0;  // the chord's dz/dy [1]
+  };
+  /// An upper bound of the rail's height at track y: the chord's, the bins' where the chord has
+  /// none; +inf off the rail.
+  double railUpperBound(int side, double track_y) const;
+  std::vector<RailChord> rail_chords_[2];
+  void buildRailChords(int side);
+  double railLowerBound(int side, double track_y) const;
 };
 
 /// Equivalent conicity at amplitude ŷ by harmonic linearisation of Δr(y): for y = ŷ·sin θ,

@@ -3,6 +3,7 @@
 #include "contact/wheelset_rail_contact.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -36,15 +37,40 @@ Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
 
 /// The ridge between two points of one wheel's profile at a pose: the largest vertical gap over
 /// the profile between wheel coordinates u_a and u_b (ends included), sampled every 0.5 mm.
+/// `enough`: the scan may stop at the first sample at or above it and return that sample's gap
+/// (the ridge rule only asks whether the ridge lies below the vertical offset).
+/// Each sample's gap has a cheap upper bound (ContactGeometry::verticalGapUpperBound); the
+/// exact gaps are evaluated in order of decreasing bound until no bound left exceeds the largest
+/// gap found, so the result is the largest sampled gap, to the bit, at two or three exact gaps.
 constexpr double kRidgeStep_m = 5e-4;
+constexpr int kRidgeBoundedSamples = 128;  // more samples than this (a ridge over 64 mm): all exact
 double largestGapBetween(const ContactGeometry& geometry, int side_sign, double y, double roll, double height,
-                         double u_a, double u_b) {
+                         double u_a, double u_b, double enough = std::numeric_limits<double>::infinity()) {
   const double lo = std::min(u_a, u_b), hi = std::max(u_a, u_b);
   const int steps = std::max(1, static_cast<int>(std::ceil((hi - lo) / kRidgeStep_m)));
   const double c = std::cos(roll), s = std::sin(roll);
   double largest = -std::numeric_limits<double>::infinity();
+  auto sampleAt = [&](int i) { return lo + (hi - lo) * i / steps; };
+  if (steps >= kRidgeBoundedSamples) {
+    for (int i = 0; i <= steps; ++i) {
+      const double gap = geometry.verticalGap(side_sign, y, c, s, sampleAt(i)) + height;
+      if (std::isfinite(gap)) largest = std::max(largest, gap);
+      if (largest >= enough) break;
+    }
+    return largest;
+  }
+  std::array<double, kRidgeBoundedSamples> bound;
   for (int i = 0; i <= steps; ++i) {
-    const double gap = geometry.verticalGap(side_sign, y, c, s, lo + (hi - lo) * i / steps) + height;
+    const double b = geometry.verticalGapUpperBound(side_sign, y, c, s, sampleAt(i));
+    bound[i] = std::isfinite(b) ? b + height : -std::numeric_limits<double>::infinity();  // off the rail: no gap
+  }
+  while (largest < enough) {
+    int next = 0;
+    for (int i = 1; i <= steps; ++i)
+      if (bound[i] > bound[next]) next = i;
+    if (!(bound[next] > largest)) break;  // no sample left can raise the largest gap
+    bound[next] = -std::numeric_limits<double>::infinity();
+    const double gap = geometry.verticalGap(side_sign, y, c, s, sampleAt(next)) + height;
     if (std::isfinite(gap)) largest = std::max(largest, gap);
   }
   return largest;
@@ -117,8 +143,8 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         rails ? wheelset_lateral_rate - chainage_rate * rails->lateral_slope[side] : wheelset_lateral_rate;
     const double height_rate =
         rails ? wheelset_height_rate - chainage_rate * rails->vertical_slope[side] : wheelset_height_rate;
-    TableEntry entry;
-    if (!table.lookup(y, entry)) {
+    std::array<TableContactPoint, 2> interpolated;  // the table's points of this wheel at y
+    if (!table.lookupPoints(y, side, interpolated)) {
       std::ostringstream msg;
       msg << "wheelset beyond the contact table (|y| = " << std::abs(y) * 1e3 << " mm > "
           << table.halfRange_m() * 1e3 << " mm";
@@ -152,7 +178,7 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
         else if (distance < candidates[c].node_distance) candidates[c] = {&p, distance, 0.0};
       }
     for (int c = 0; c < count; ++c) {
-      for (const TableContactPoint& e : entry.points[side])
+      for (const TableContactPoint& e : interpolated)
         if (e.present && std::abs(e.wheel_profile_y_m - candidates[c].point->wheel_profile_y_m) < 1e-3) {
           candidates[c].point = &e;
           break;
@@ -219,8 +245,9 @@ WheelsetContactResult wheelsetRailContact(const WheelsetMotion& motion, const Tr
     // (docs/wheel_rail_contact.md, "Near-conformal contact").
     auto ridgeReductionOf = [&](const Candidate* c, int set_count) {
       if (set_count < 2 || !std::isfinite(c[0].gap) || !std::isfinite(c[1].gap)) return std::array<double, 2>{0.0, 0.0};
-      const double ridge_gap = largestGapBetween(table.geometry(), side == 0 ? 1 : -1, y, out.roll_rad, height,
-                                                 c[0].point->wheel_profile_y_m, c[1].point->wheel_profile_y_m);
+      const double ridge_gap =
+          largestGapBetween(table.geometry(), side == 0 ? 1 : -1, y, out.roll_rad, height, c[0].point->wheel_profile_y_m,
+                            c[1].point->wheel_profile_y_m, settings.vertical_offset_m[side]);
       return ridgeReduction(settings.vertical_offset_m[side], ridge_gap, c[0].gap, c[1].gap);
     };
     // The forces of one set of candidate points, scaled by its share, added to the wheel's.
