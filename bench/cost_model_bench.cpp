@@ -11,20 +11,13 @@
 #include <vector>
 
 #include "core/scenario_runner.h"
+#include "dropping_sink.h"
 #include "io/hdf5_result_writer.h"
 #include "io/scenario_loader.h"
 
 namespace {
 
-/// A sink that drops the rows: the model alone.
-class DroppingSink : public locosim::ResultSink {
- public:
-  void begin(const locosim::ChannelLayout&) override {}
-  void appendRow(const double* row) override { benchmark::DoNotOptimize(row); }
-  void setAttribute(const std::string&, const std::string&, const std::string&) override {}
-  void setAttribute(const std::string&, const std::string&, const std::vector<double>&, const std::string&) override {}
-  void commit() override {}
-};
+using locosim::bench::DroppingSink;
 
 /// Runs `config` with `overrides` (as `locosim run --set`), into an HDF5 file when `hdf5`.
 void runScenarioBenchmark(benchmark::State& state, const std::string& config,

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/scenario_runner.h"
+#include "dropping_sink.h"
 #include "io/hdf5_result_writer.h"
 #include "io/memory_results.h"
 #include "io/scenario_loader.h"
@@ -61,14 +62,7 @@ void BM_Case1ConstantSpeed_TenSteps_Hdf5(benchmark::State& state) { runWithHdf5(
 BENCHMARK(BM_Case1ConstantSpeed_TenSteps_Hdf5)->Unit(benchmark::kMillisecond);
 
 /// The model alone: rows go to a sink that drops them, to separate simulation from I/O.
-class DiscardingSink : public locosim::ResultSink {
- public:
-  void begin(const locosim::ChannelLayout&) override {}
-  void appendRow(const double* row) override { benchmark::DoNotOptimize(row); }
-  void setAttribute(const std::string&, const std::string&, const std::string&) override {}
-  void setAttribute(const std::string&, const std::string&, const std::vector<double>&, const std::string&) override {}
-  void commit() override {}
-};
+using DiscardingSink = locosim::bench::DroppingSink;
 
 /// `drive` and `configuration`, when given, replace the config's power_plant.drive and
 /// control.configuration (the drive data sections are in the configs).

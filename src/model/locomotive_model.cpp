@@ -297,14 +297,19 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   // signal ends even a very long run promptly.
   const long long progress_every = std::clamp<long long>(steps / 200, 1, 1000);
   SimTK::Vector q_pred(n_q), u_pred(n_u), qdot1(n_q), udot1(n_u);
-  auto heun = [&](double t, double hs, const std::array<double, kAxles>& Ta, const std::array<double, kAxles>& Tb,
-                  bool first_already_evaluated) {
+  // A sub-step's start: q0, u0 and their rates (evaluated here unless the step's first
+  // evaluation, the row's, already gave them).
+  auto startSubstep = [&](double t, const std::array<double, kAxles>& Ta, bool first_already_evaluated) {
     q0 = state.getQ();
     u0 = state.getU();
     if (!first_already_evaluated) {
       applied = Ta;
       evaluate(t, q0, u0, qdot0, udot0);
     }
+  };
+  auto heun = [&](double t, double hs, const std::array<double, kAxles>& Ta, const std::array<double, kAxles>& Tb,
+                  bool first_already_evaluated) {
+    startSubstep(t, Ta, first_already_evaluated);
     q_pred = q0 + hs * qdot0;
     u_pred = u0 + hs * udot0;
     applied = Tb;
@@ -318,12 +323,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   // through N(q) at the start (the state is realised there, so multiplyByN needs no realisation).
   const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
   auto semiImplicitEuler = [&](double t, double hs, const std::array<double, kAxles>& Ta, bool first_already_evaluated) {
-    q0 = state.getQ();
-    u0 = state.getU();
-    if (!first_already_evaluated) {
-      applied = Ta;
-      evaluate(t, q0, u0, qdot0, udot0);
-    }
+    startSubstep(t, Ta, first_already_evaluated);
     u_pred = u0 + hs * udot0;
     matter.multiplyByN(state, false, u_pred, qdot1);
     if (constant_speed) qdot1[train_q] = V0;

@@ -1,0 +1,22 @@
+// locosim — benchmark support: a result sink that drops every row, to time the model alone.
+#pragma once
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "io/result_sink.h"
+
+namespace locosim::bench {
+
+class DroppingSink : public ResultSink {
+ public:
+  void begin(const ChannelLayout&) override {}
+  void appendRow(const double* row) override { benchmark::DoNotOptimize(row); }
+  void setAttribute(const std::string&, const std::string&, const std::string&) override {}
+  void setAttribute(const std::string&, const std::string&, const std::vector<double>&, const std::string&) override {}
+  void commit() override {}
+};
+
+}  // namespace locosim::bench
