@@ -13,6 +13,7 @@
 namespace locosim {
 
 void shuffleBytes(const unsigned char* data, std::size_t bytes, std::size_t element_size, unsigned char* out) {
+  if (bytes == 0) return;  // an empty chunk: nothing to move (and memcpy may not see null pointers)
   if (element_size <= 1) {
     std::memcpy(out, data, bytes);
     return;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -19,7 +20,8 @@ std::vector<unsigned char> unshuffled(const std::vector<unsigned char>& shuffled
   std::vector<unsigned char> out(shuffled.size());
   for (std::size_t e = 0; e < n; ++e)
     for (std::size_t k = 0; k < element_size; ++k) out[e * element_size + k] = shuffled[k * n + e];
-  std::memcpy(out.data() + n * element_size, shuffled.data() + n * element_size, shuffled.size() - n * element_size);
+  std::copy(shuffled.begin() + static_cast<std::ptrdiff_t>(n * element_size), shuffled.end(),
+            out.begin() + static_cast<std::ptrdiff_t>(n * element_size));
   return out;
 }
 
