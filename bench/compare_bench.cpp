@@ -21,6 +21,7 @@
 #include "core/scenario_runner.h"
 #include "io/hdf5_result_writer.h"
 #include "io/variant_config.h"
+#include "scenario_timing.h"
 
 namespace {
 
@@ -50,8 +51,7 @@ std::vector<locosim::Scenario> variantScenarios() {
 /// Runs every variant, `jobs` at a time (a pool of threads taking the next variant, as `compare`).
 void runVariants(benchmark::State& state, int jobs) {
   const std::vector<locosim::Scenario> scenarios = variantScenarios();
-  double wall = 0.0, simulated = 0.0;
-  long long steps = 0;
+  locosim::bench::RunTotals totals;
   for (auto _ : state) {
     std::vector<locosim::RunSummary> summaries(scenarios.size());
     std::atomic<std::size_t> next{0};
@@ -71,17 +71,13 @@ void runVariants(benchmark::State& state, int jobs) {
     std::vector<std::thread> threads;
     for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
     for (std::thread& t : threads) t.join();
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const locosim::RunSummary& s : summaries) {
-      simulated += s.statistics.simulated_time_s;
-      steps += s.statistics.steps;
-    }
+    totals.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const locosim::RunSummary& s : summaries) totals.add(s);
   }
   const double iterations = static_cast<double>(state.iterations());
-  state.counters["wall_s"] = wall / iterations;
-  state.counters["runs_per_hour"] = 3600.0 * static_cast<double>(scenarios.size()) * iterations / wall;
-  state.counters["real_time_factor"] = simulated / wall;
-  state.counters["cost_per_step_us"] = steps > 0 ? 1e6 * wall / static_cast<double>(steps) : 0.0;
+  state.counters["wall_s"] = totals.wall_s / iterations;
+  state.counters["runs_per_hour"] = 3600.0 * static_cast<double>(scenarios.size()) * iterations / totals.wall_s;
+  totals.report(state);
 }
 
 void BM_CompareCase1Locomotive_FourVariants_Serial(benchmark::State& state) { runVariants(state, 1); }

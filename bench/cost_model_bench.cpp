@@ -4,50 +4,13 @@
 // `cost_per_step_us` (wall microseconds per integration step).
 #include <benchmark/benchmark.h>
 
-#include <chrono>
-#include <cstdio>
 #include <string>
-#include <unistd.h>
-#include <vector>
 
-#include "core/scenario_runner.h"
-#include "dropping_sink.h"
-#include "io/hdf5_result_writer.h"
-#include "io/scenario_loader.h"
+#include "scenario_timing.h"
 
 namespace {
 
-using locosim::bench::DroppingSink;
-
-/// Runs `config` with `overrides` (as `locosim run --set`), into an HDF5 file when `hdf5`.
-void runScenarioBenchmark(benchmark::State& state, const std::string& config,
-                          const std::vector<locosim::ConfigOverride>& overrides, bool hdf5) {
-  const locosim::Scenario scenario =
-      locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config, overrides);
-  const std::string output = "/tmp/locosim_cost_bench_" + std::to_string(getpid()) + ".h5";
-  double simulated = 0.0, wall = 0.0;
-  long long steps = 0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    if (hdf5) {
-      std::remove(output.c_str());
-      locosim::Hdf5ResultWriter writer(output);
-      writer.setOutputSettings(scenario.output);
-      const auto summary = locosim::runScenario(scenario, writer);
-      simulated += summary.statistics.simulated_time_s;
-      steps += summary.statistics.steps;
-    } else {
-      DroppingSink sink;
-      const auto summary = locosim::runScenario(scenario, sink);
-      simulated += summary.statistics.simulated_time_s;
-      steps += summary.statistics.steps;
-    }
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-  std::remove(output.c_str());
-  state.counters["real_time_factor"] = simulated / wall;
-  state.counters["cost_per_step_us"] = 1e6 * wall / static_cast<double>(steps);
-}
+using locosim::bench::runScenarioBenchmark;
 
 const char* const kSchemes[] = {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2"};
 

@@ -4,50 +4,20 @@
 // output and commit included).
 #include <benchmark/benchmark.h>
 
-#include <unistd.h>
-
-#include <chrono>
-#include <cstdio>
 #include <string>
+#include <vector>
 
-#include "core/scenario_runner.h"
-#include "dropping_sink.h"
-#include "io/hdf5_result_writer.h"
-#include "io/memory_results.h"
-#include "io/scenario_loader.h"
+#include "scenario_timing.h"
 
 namespace {
 
-/// Wall time and integration steps summed over a benchmark's iterations.
-struct RunTotals {
-  double simulated_s = 0.0, wall_s = 0.0;
-  long long steps = 0;
-
-  void add(const locosim::RunSummary& summary, std::chrono::steady_clock::time_point start) {
-    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    simulated_s += summary.statistics.simulated_time_s;
-    steps += summary.statistics.steps;
-  }
-  void report(benchmark::State& state) const {
-    state.counters["real_time_factor"] = simulated_s / wall_s;
-    state.counters["cost_per_step_us"] = steps > 0 ? 1e6 * wall_s / static_cast<double>(steps) : 0.0;
-  }
-};
+using locosim::bench::runScenarioBenchmark;
 
 /// `duration_s` > 0 replaces the config's simulation.duration_s.
 void runWithHdf5(benchmark::State& state, const char* config, double duration_s = 0.0) {
-  locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
-  if (duration_s > 0.0) scenario.simulation.duration_s = duration_s;
-  const std::string output = "/tmp/locosim_bench_" + scenario.name + "_" + std::to_string(getpid()) + ".h5";
-  RunTotals totals;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    locosim::Hdf5ResultWriter writer(output);
-    writer.setOutputSettings(scenario.output);
-    totals.add(locosim::runScenario(scenario, writer), start);
-  }
-  std::remove(output.c_str());
-  totals.report(state);
+  std::vector<locosim::ConfigOverride> overrides;
+  if (duration_s > 0.0) overrides.push_back({"simulation.duration_s", std::to_string(duration_s)});
+  runScenarioBenchmark(state, config, overrides, true);
 }
 
 void BM_Case1ConstantSpeed_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_constant_speed.yaml"); }
@@ -61,23 +31,14 @@ BENCHMARK(BM_Case2Acceleration_Hdf5)->Unit(benchmark::kMillisecond);
 void BM_Case1ConstantSpeed_TenSteps_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_constant_speed.yaml", 0.01); }
 BENCHMARK(BM_Case1ConstantSpeed_TenSteps_Hdf5)->Unit(benchmark::kMillisecond);
 
-/// The model alone: rows go to a sink that drops them, to separate simulation from I/O.
-using DiscardingSink = locosim::bench::DroppingSink;
-
-/// `drive` and `configuration`, when given, replace the config's power_plant.drive and
-/// control.configuration (the drive data sections are in the configs).
+/// The model alone (rows dropped). `drive` and `configuration`, when given, replace the
+/// config's power_plant.drive and control.configuration (the drive data sections are in the configs).
 void runWithoutOutput(benchmark::State& state, const char* config, const char* drive = nullptr,
                       const char* configuration = nullptr) {
-  locosim::Scenario scenario = locosim::loadScenario(std::string(LOCOSIM_SOURCE_DIR) + "/configs/" + config);
-  if (drive) scenario.drive.name = drive;
-  if (configuration) scenario.control.configuration = configuration;
-  RunTotals totals;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    DiscardingSink sink;
-    totals.add(locosim::runScenario(scenario, sink), start);
-  }
-  totals.report(state);
+  std::vector<locosim::ConfigOverride> overrides;
+  if (drive) overrides.push_back({"power_plant.drive", drive});
+  if (configuration) overrides.push_back({"control.configuration", configuration});
+  runScenarioBenchmark(state, config, overrides, false);
 }
 
 void BM_Case2Acceleration_NoOutput(benchmark::State& state) { runWithoutOutput(state, "case2_acceleration.yaml"); }
