@@ -37,6 +37,12 @@ struct LocomotiveForceSettings {
   TrainResistance train_resistance;       ///< on the trailing-train body
 };
 
+/// One wheelset's forces, each about its body's origin in the ground frame.
+struct WheelsetWrenches {
+  SimTK::SpatialVec on_wheelset;  ///< contact and creep forces, primary suspension, motor torque
+  SimTK::SpatialVec on_bogie;     ///< the primary suspension's and the motor's reactions
+};
+
 class LocomotiveForces : public SimTK::Force::Custom::Implementation {
  public:
   static constexpr int kWheels = 12;
@@ -60,6 +66,18 @@ class LocomotiveForces : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
 
+  /// The forces of wheelset `axle` (0…5) at time `t` from its own motion and its bogie's, with
+  /// the motor torque `torque` [N·m]: its primary suspension elements, its two wheels' vertical
+  /// contact and Polach creep forces, the motor and its reaction. calcForce uses it for every
+  /// wheelset; the multirate scheme (model/multirate_wheelsets.h) between its body steps. It
+  /// updates wheels() of the axle's two wheels and the readings of its elements.
+  WheelsetWrenches wheelsetWrenches(int axle, double t, const BodyMotion& wheelset, const BodyMotion& bogie,
+                                    double torque) const;
+  /// The rail-cleaning and sanding levels for axles at `axle_x` [m] running at `carbody_speed_m_s`
+  /// (nothing while neither is on); before wheelsetWrenches of the same instant.
+  void updateRailSurface(double t, const std::array<double, LocomotiveDescription::kAxles>& axle_x,
+                         double carbody_speed_m_s) const;
+
   // Results of the last realisation.
   const std::array<WheelContact, kWheels>& wheels() const { return wheels_; }
   double couplerForce_N() const { return coupler_force_; }          ///< tension positive
@@ -79,6 +97,8 @@ class LocomotiveForces : public SimTK::Force::Custom::Implementation {
   std::vector<SimTK::MobilizedBody> bodies_;
   SimTK::MobilizedBody train_;
   std::vector<AxialSpringDamperElement> springs_;
+  std::vector<int> body_springs_;  // elements between carbody and bogies (secondary, traction rods)
+  std::array<std::vector<int>, LocomotiveDescription::kAxles> wheelset_springs_;  // each wheelset's primary elements
   mutable std::vector<ElementReading> readings_;
   SimTK::Vec3 coupler_station_;
   SimTK::GeneralForceSubsystem& subsystem_;
