@@ -12,7 +12,7 @@ namespace {
 
 using locosim::bench::runScenarioBenchmark;
 
-const char* const kSchemes[] = {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2"};
+const char* const kSchemes[] = {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2", "multirate"};
 
 // The schemes on the planar Case 1 (1 ms step, no output).
 void BM_PlanarCase1_Scheme(benchmark::State& state) {
@@ -20,7 +20,26 @@ void BM_PlanarCase1_Scheme(benchmark::State& state) {
   state.SetLabel(scheme);
   runScenarioBenchmark(state, "case1_locomotive.yaml", {{"simulation.integrator", scheme}}, false);
 }
-BENCHMARK(BM_PlanarCase1_Scheme)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_PlanarCase1_Scheme)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The planar Case 1 with HDF5 output at the default output settings (100 Hz rows, all groups,
+// compressed) under each scheme: the figure the speed target is set in.
+void BM_PlanarCase1_Hdf5DefaultOutput(benchmark::State& state) {
+  const char* scheme = kSchemes[state.range(0)];
+  state.SetLabel(scheme);
+  runScenarioBenchmark(state, "case1_locomotive.yaml",
+                       {{"simulation.integrator", scheme}, {"output.sample_period_s", "0.01"}}, true);
+}
+BENCHMARK(BM_PlanarCase1_Hdf5DefaultOutput)->Arg(0)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The multirate scheme's body step: 1, 2, 5 and 10 ms, no output.
+void BM_PlanarCase1_MultirateBodyStepMs(benchmark::State& state) {
+  runScenarioBenchmark(state, "case1_locomotive.yaml",
+                       {{"simulation.integrator", "multirate"},
+                        {"simulation.body_step_s", std::to_string(1e-3 * static_cast<double>(state.range(0)))}},
+                       false);
+}
+BENCHMARK(BM_PlanarCase1_MultirateBodyStepMs)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Fixed and per-second cost: planar Case 1 cut to 1, 3 and 10 s, HDF5 at the default output
 // settings (100 Hz rows, all groups, compressed).

@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ class DroppingSink : public ResultSink {
   void setAttribute(const std::string&, const std::string&, const std::string&) override {}
   void setAttribute(const std::string&, const std::string&, const std::vector<double>&, const std::string&) override {}
   void commit() override {}
+  /// It keeps no row but the first: a run fills the common channels of the others alone.
+  int rowsKeptEvery() const override { return std::numeric_limits<int>::max(); }
 };
 
 }  // namespace locosim::bench

@@ -38,6 +38,7 @@ add_library(locosim_lib STATIC
   model/locomotive_forces.cpp
   model/locomotive_model.cpp
   model/locomotive_mechanics.cpp
+  model/multirate_wheelsets.cpp
   model/planar_mechanics.cpp
   model/spatial_mechanics.cpp
   model/leading_wagon.cpp

@@ -37,6 +37,7 @@ add_executable(locosim_tests
   model/reference_studies_test.cpp
   model/locomotive_model_test.cpp
   model/integration_scheme_test.cpp
+  model/multirate_scheme_test.cpp
   model/wheel_conditions_test.cpp
   model/spatial_model_test.cpp
   model/track_irregularity_response_test.cpp

@@ -6,7 +6,11 @@
 //   rk_merson             Simbody's RungeKuttaMersonIntegrator (4th order, error-controlled
 //                         variable step inside each fixed step);
 //   semi_explicit_euler2  Simbody's SemiExplicitEuler2Integrator (error-controlled, 2nd-order
-//                         error estimate).
+//                         error estimate);
+//   multirate             carbody, bogies and train by semi-implicit Euler at the body step
+//                         (one realisation per body step), each wheelset by semi-implicit Euler
+//                         at the step with its own force evaluation (model/multirate_wheelsets.h);
+//                         the planar model only.
 // The measured cost and error of each are in docs/performance.md.
 #pragma once
 
@@ -15,10 +19,11 @@
 
 namespace locosim {
 
-enum class IntegratorChoice { Heun, SemiImplicitEuler, RungeKuttaMerson, SemiExplicitEuler2 };
+enum class IntegratorChoice { Heun, SemiImplicitEuler, RungeKuttaMerson, SemiExplicitEuler2, Multirate };
 
 inline const std::vector<std::string>& integratorNames() {
-  static const std::vector<std::string> names = {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2"};
+  static const std::vector<std::string> names = {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2",
+                                                  "multirate"};
   return names;
 }
 

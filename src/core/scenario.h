@@ -47,6 +47,9 @@ struct SimulationSettings {
   IntegratorChoice integrator = IntegratorChoice::Heun;
   /// Relative accuracy Simbody's error-controlled integrators (rk_merson, semi_explicit_euler2) keep [-].
   double integrator_accuracy = 1e-3;
+  /// The multirate scheme's body step (carbody, bogies, train) in steps of step_s: body_step_s =
+  /// body_every_steps·step_s; the wheelsets advance at step_s.
+  int body_every_steps = 1;
   double controlPeriod_s() const { return control_every_steps * step_s; }
 };
 

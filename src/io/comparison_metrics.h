@@ -65,6 +65,8 @@ class ComparisonMetrics : public ResultSink {
     next_.setAttribute(group, name, value, unit);
   }
   void commit() override { next_.commit(); }
+  /// Its own figures need only the common channels of every row.
+  int rowsKeptEvery() const override { return next_.rowsKeptEvery(); }
 
   /// The figures so far (final after the run).
   ComparisonFigures figures() const;

@@ -19,6 +19,7 @@
 // The HDF5 library is kept out of this header.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -50,6 +51,7 @@ class Hdf5ResultWriter : public ResultSink {
   void expectRows(long long rows) override { expected_rows_ = rows; }
   void begin(const ChannelLayout& layout) override;
   void appendRow(const double* row) override;
+  int rowsKeptEvery() const override { return std::max(1, settings_.sample_every_steps); }
   void setAttribute(const std::string& group, const std::string& name, const std::string& value) override;
   void setAttribute(const std::string& group, const std::string& name, const std::vector<double>& value,
                     const std::string& unit) override;

@@ -21,6 +21,11 @@ class ResultSink {
   /// `row` holds layout.rowSize() values; flags and indices are stored as doubles here and
   /// converted to the channel's type by the sink.
   virtual void appendRow(const double* row) = 0;
+  /// The sink keeps rows 0, N, 2N, … whole and reads at most the common channels (vehicle,
+  /// axles, wheels, power plant: the comparison figures') of the others: N here (1 = every row,
+  /// the default). A run loop may leave the rest of a row it knows is dropped unfilled, and
+  /// realise its mechanics for the kept rows alone.
+  virtual int rowsKeptEvery() const { return 1; }
   /// String attribute on a group ("/" is the root); the group is created if needed.
   virtual void setAttribute(const std::string& group, const std::string& name, const std::string& value) = 0;
   /// Numeric attribute (a scalar is a one-element vector), with its unit.

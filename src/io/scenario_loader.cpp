@@ -21,6 +21,9 @@ namespace {
 
 /// A period of `ratio` integration steps is a whole number of them, at least one (the
 /// control period and the output sample period).
+/// The multirate scheme's default body step [s] (before rounding to whole steps).
+constexpr double kDefaultBodyStep_s = 0.005;
+
 bool isWholeStepMultiple(double ratio) { return ratio >= 1.0 - 1e-9 && std::fabs(ratio - std::round(ratio)) <= 1e-6; }
 
 const std::vector<std::string> kModels = {"single_wheelset", "locomotive"};
@@ -51,6 +54,19 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   // measured cost and error of the others); the single wheelset has Heun alone.
   sim.integrator = integratorFromName(node.choice("integrator", "heun", integratorNames()));
   sim.integrator_accuracy = node.number("integrator_accuracy", 1e-3, NumberRule::between(1e-12, 0.1, "1"));
+  // The multirate scheme's body step: by default the whole multiple of the step nearest 5 ms
+  // (docs/performance.md: its accuracy and cost, and the bodies' stability limit).
+  if (sim.integrator == IntegratorChoice::Multirate || node.has("body_step_s")) {
+    const double default_body_step = std::max(1.0, std::round(kDefaultBodyStep_s / sim.step_s)) * sim.step_s;
+    const double body_step = node.number("body_step_s", default_body_step, NumberRule::above(0.0, 1.0, "s"));
+    const double body_ratio = body_step / sim.step_s;
+    if (!isWholeStepMultiple(body_ratio))
+      node.fail("body_step_s", "must be a whole multiple of simulation.step_s = " + std::to_string(sim.step_s) + " s");
+    if (sim.integrator != IntegratorChoice::Multirate)
+      node.fail("body_step_s", "is the multirate scheme's; simulation.integrator is '" +
+                                   std::string(integratorName(sim.integrator)) + "'");
+    sim.body_every_steps = static_cast<int>(std::lround(body_ratio));
+  }
 }
 
 /// The `output:` section (optional: every key has a default, recorded in the resolved config).
@@ -438,6 +454,10 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
       root.fail("locomotive", "is for model: single_wheelset; with model: locomotive the model file in "
                               "locomotive_model.file gives the masses, wheels and inertias");
     readLocomotiveModel(root.child("locomotive_model"), sc);
+    if (sc.dimensions == ModelDimensions::Spatial && sc.simulation.integrator == IntegratorChoice::Multirate)
+      root.child("simulation").fail("integrator", "'multirate' is for the planar model (locomotive_model.dimensions: "
+                                                  "planar); the spatial model has heun, semi_implicit_euler, rk_merson "
+                                                  "and semi_explicit_euler2");
   } else {
     readLocomotive(root.child("locomotive"), sc);
     if (sc.simulation.integrator != IntegratorChoice::Heun)

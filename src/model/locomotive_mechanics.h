@@ -21,6 +21,8 @@
 
 namespace locosim {
 
+class MultirateWheelsets;  // model/multirate_wheelsets.h
+
 class LocomotiveMechanics {
  public:
   static constexpr int kAxles = LocomotiveDescription::kAxles;
@@ -47,6 +49,9 @@ class LocomotiveMechanics {
   virtual double trainStartCoordinate() const = 0;
   /// After each completed step (e.g. normalising quaternions); the default does nothing.
   virtual void finishStep() {}
+  /// The multirate scheme's wheelsets (simulation.integrator: multirate), or null where the
+  /// mechanics has none (the spatial model; the loader refuses the scheme there).
+  virtual MultirateWheelsets* multirateWheelsets() { return nullptr; }
 
   // After a realisation at Stage::Acceleration:
   virtual double carbodySpeed_m_s() const = 0;            ///< along the track, forward positive

@@ -21,6 +21,7 @@
 #include "core/trapezoid_integral.h"
 #include "core/units.h"
 #include "model/locomotive_mechanics.h"
+#include "model/multirate_wheelsets.h"
 #include "model/traction_channels.h"
 #include "powertrain/drive_table.h"
 #include "sensors/sensor_suite.h"
@@ -31,9 +32,7 @@ namespace {
 using SimTK::Vec3;
 
 bool allFinite(const SimTK::Vector& v) {
-  double sum = 0.0;  // NaN or ±∞ in any entry makes the product of zero and the sum not finite
-  for (int i = 0; i < v.size(); ++i) sum += 0.0 * v[i];
-  return sum == 0.0;
+  return std::isfinite(v.normSqr());  // NaN or ±∞ in any entry (or an overflowing one) makes it not finite
 }
 
 constexpr int kAxles = LocomotiveDescription::kAxles;
@@ -218,7 +217,9 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       controller_state[1 + kAxles + a] = a < control->controllers() ? control->integral(a) : 0.0;
     }
   };
-  auto record = [&](double t) {
+  // The row of step t. A row the sink drops (rowsKeptEvery) gets the common channels alone:
+  // the comparison figures read them from every step.
+  auto record = [&](double t, bool whole) {
     const auto& wheels = mechanics->wheels();
     const double V = carbodySpeed();
     row[ch.time] = t;
@@ -262,10 +263,14 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       row[ch.wheel_slip_velocity + w] = wheels[w].slip_velocity_m_s;
       rail_power += wheels[w].creep_force_N * wheels[w].ground_speed_m_s;
     }
-    surface_channels.write(row.data(), wheels);
     rail_energy.add(t, rail_power);
     row[ch.rail_power] = rail_power;
     row[ch.rail_energy] = rail_energy.value();
+    if (!whole) {
+      sink.appendRow(row.data());
+      return;
+    }
+    surface_channels.write(row.data(), wheels);
     row[ch.acceleration] = mechanics->carbodyAcceleration_m_s2(udot0);
     row[lc.coupler] = mechanics->couplerForce_N();
     row[lc.strategy] = static_cast<double>(supervisor ? static_cast<int>(supervisor->strategy()) : 1);
@@ -366,6 +371,16 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     mechanics->finishStep();
   };
 
+  // The multirate scheme (model/multirate_wheelsets.h): the whole system is realised at the
+  // start of each body step and for each row the sink keeps; the wheelsets in between.
+  MultirateWheelsets* const multirate =
+      sim.integrator == IntegratorChoice::Multirate ? mechanics->multirateWheelsets() : nullptr;
+  if (sim.integrator == IntegratorChoice::Multirate && !multirate)
+    throw SimulationError("simulation.integrator 'multirate' is not available for this model");
+  const int body_every = multirate ? sim.body_every_steps : 1;
+  const long long kept_every = std::max(1, sink.rowsKeptEvery());
+  SimTK::Vector udot_body_end(n_u);
+
   for (long long n = 0; n <= steps; ++n) {
     const double t = n * h;
     // The named check only when some coordinate is not finite (it looks up every body's).
@@ -373,9 +388,16 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     // Evaluate at the start of the step with the torques applied there: the row's signals.
     for (int a = 0; a < kAxles; ++a) torque_start[a] = drive->axleTorque_Nm(a);
     applied = torque_start;
-    q0 = state.getQ();
-    u0 = state.getU();
-    evaluate(t, q0, u0, qdot0, udot0);
+    const bool row_kept = n % kept_every == 0 || n == steps;
+    const bool body_step_start = n % body_every == 0;
+    // The multirate scheme starts a body step from the realisation that ended the last one.
+    const bool realised_here = !multirate || row_kept || n == 0;
+    if (realised_here) {
+      q0 = state.getQ();
+      u0 = state.getU();
+      evaluate(t, q0, u0, qdot0, udot0);
+    }
+    if (multirate) multirate->evaluate(t, state.getQ(), state.getU(), applied);
     if (n % sim.control_every_steps == 0 || n == steps) {
       const double V_true = carbodySpeed();  // the plant's: the power characteristic follows the motors
       notch = sc.notch.notchAt(t);
@@ -426,7 +448,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     // For the step starting now; Simbody's integrators control their own steps (the row then
     // shows how many internal steps the previous step took).
     if (!simbody_integrator) substeps = n == steps ? 1 : substepsNeeded(t);
-    record(t);
+    record(t, row_kept);
     if (n == steps) break;
     // Advance: the power plant's lag and the drive over the step (the drive sees the axle speeds
     // at its start), mechanics by Heun (sub-stepped if needed).
@@ -438,6 +460,32 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     for (int a = 0; a < kAxles; ++a) torque_end[a] = drive->axleTorque_Nm(a);
     if (simbody_integrator) {  // its own step control in place of the low-speed guard
       simbodyStep(t, torque_start, torque_end);
+    } else if (multirate) {
+      const int into = static_cast<int>(n % body_every);  // steps into the body step
+      // After the first, a body step starts from the accelerations that ended the last one even
+      // where a row was realised here: which rows are kept does not change the motion.
+      if (body_step_start)
+        multirate->beginBodyStep(std::min<long long>(body_every, steps - n) * h, state.getQ(), state.getU(),
+                                 n == 0 ? udot0 : udot_body_end);
+      SimTK::Vector& q = state.updQ();
+      SimTK::Vector& u = state.updU();
+      const double hs = h / substeps;
+      std::array<double, kAxles> Ta = torque_start, Tb{};
+      for (int j = 0; j < substeps; ++j) {
+        for (int a = 0; a < kAxles; ++a) Tb[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
+        multirate->advanceWheelsets(t + j * hs, into * h + j * hs, hs, Ta, Tb, j == 0, q, u);
+        Ta = Tb;
+      }
+      if (into + 1 == body_every || n + 1 == steps) {  // the realisation at the body step's end
+        q_pred = q;
+        u_pred = u;
+        applied = torque_end;
+        evaluate(t + h, q_pred, u_pred, qdot1, udot_body_end);
+        multirate->evaluate(t + h, q_pred, u_pred, torque_end);
+        multirate->finishBodyStep(udot_body_end, state.updU());
+      }
+      state.setTime(t + h);
+      mechanics->finishStep();
     } else {
       const double hs = h / substeps;
       std::array<double, kAxles> Ta = torque_start, Tb{};

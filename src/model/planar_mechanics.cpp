@@ -2,6 +2,7 @@
 #include "model/planar_mechanics.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "core/units.h"
 #include "model/locomotive_forces.h"
 #include "model/mechanics_channels.h"
+#include "model/multirate_wheelsets.h"
 #include "model/rigid_body_mass.h"
 
 namespace locosim {
@@ -107,7 +109,12 @@ class PlanarMechanics : public LocomotiveMechanics {
       if (i >= LocomotiveDescription::wheelsetBody(0)) bodies_[i].setOneU(state_, 0, -V0 / (r + radiusError(i)));  // rolling: ω_y = V/r
     }
     train_.setOneU(state_, 0, V0);
-    for (int b = 0; b < kBodies; ++b) body_u_[b] = static_cast<int>(bodies_[b].getFirstUIndex(state_));
+    for (int b = 0; b < kBodies; ++b) {
+      body_u_[b] = static_cast<int>(bodies_[b].getFirstUIndex(state_));
+      if (bodies_[b].getFirstQIndex(state_) != body_u_[b])
+        throw std::logic_error("planar mechanics: a body's q and u do not start at one index");
+    }
+    if (sc.simulation.integrator == IntegratorChoice::Multirate) multirate_ = makeMultirate();
   }
 
   SimTK::MultibodySystem& system() override { return system_; }
@@ -119,15 +126,16 @@ class PlanarMechanics : public LocomotiveMechanics {
   int trainUIndex() const override { return train_.getFirstUIndex(state_); }
   double trainStartCoordinate() const override { return description_.coupler().point.x; }
 
-  double carbodySpeed_m_s() const override {
-    return bodies_[LocomotiveDescription::kCarbody].getBodyOriginVelocity(state_)[0];
-  }
+  // From q and u themselves (valid between realisations, as the multirate scheme needs):
+  // Planar mobilizer, q = (rotation about −y, x, z), u = (−ω_y, v_x, v_z).
+  double carbodySpeed_m_s() const override { return state_.getU()[body_u_[LocomotiveDescription::kCarbody] + 1]; }
   double axleSpin_rad_s(int axle) const override {
-    return bodies_[LocomotiveDescription::wheelsetBody(axle)].getBodyAngularVelocity(state_)[1];
+    return -state_.getU()[body_u_[LocomotiveDescription::wheelsetBody(axle)]];
   }
   double distance_m() const override {
-    return bodies_[0].getBodyOriginLocation(state_)[0] - description_.bodies()[0].origin.x;
+    return state_.getQ()[body_u_[LocomotiveDescription::kCarbody] + 1] - description_.bodies()[0].origin.x;
   }
+  MultirateWheelsets* multirateWheelsets() override { return multirate_.get(); }
   double resistance_N() const override {
     return contact_->locomotiveResistance_N() + contact_->trainResistance_N() +
            (description_.totalMass_kg() + wagons_mass_) * kGravity * std::sin(slope_);
@@ -194,6 +202,32 @@ class PlanarMechanics : public LocomotiveMechanics {
   double wagons_mass_ = 0.0;
   std::array<int, kBodies> body_u_{};
   std::unique_ptr<PlanarChannels> channels_;
+  std::unique_ptr<MultirateWheelsets> multirate_;
+
+  // The multirate scheme's view of the bodies: each one's response to a unit wrench (moment about
+  // +y, force along x, force along z) about its origin, from Simbody's own J^T and M^-1 at the
+  // initial state. The bodies are independent children of Ground, so the mass matrix is block
+  // diagonal; a wheelset's block is the same at every spin angle, a bogie's changes with its
+  // pitch by the centre of mass's offset times the pitch (mrad): neglected.
+  std::unique_ptr<MultirateWheelsets> makeMultirate() {
+    SimTK::State s = state_;
+    system_.realize(s, SimTK::Stage::Position);
+    std::array<MultirateWheelsets::PlanarBody, kBodies> planar;
+    SimTK::Vector_<SimTK::SpatialVec> wrench(matter_.getNumBodies());
+    SimTK::Vector generalized, udot;
+    for (int b = 0; b < kBodies; ++b) {
+      planar[b].index = body_u_[b];
+      for (int c = 0; c < 3; ++c) {
+        wrench.setToZero();
+        const Vec3 unit(c == 1 ? 1 : 0, 0, c == 2 ? 1 : 0);
+        wrench[bodies_[b].getMobilizedBodyIndex()] = SimTK::SpatialVec(Vec3(0, c == 0 ? 1 : 0, 0), unit);
+        matter_.multiplyBySystemJacobianTranspose(s, wrench, generalized);
+        matter_.multiplyByMInv(s, generalized, udot);
+        for (int j = 0; j < 3; ++j) planar[b].response(j, c) = udot[body_u_[b] + j];
+      }
+    }
+    return std::make_unique<MultirateWheelsets>(description_, *contact_, planar, gravity_.getGravity(), state_.getNU());
+  }
 };
 
 }  // namespace
