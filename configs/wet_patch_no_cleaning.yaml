@@ -8,7 +8,7 @@ model: locomotive
 
 simulation:
   duration_s: 13.0             # [s]
-  step_s: 0.001                # fixed Heun step [s]
+  step_s: 0.001                # the wheelsets' step [s] (multirate scheme; bodies at body_step_s, 5 ms)
   control_period_s: 0.001      # controller sample period [s], a whole multiple of step_s
   creep_speed_floor_m_s: 0.5   # creep = (w r - V)/max(|V|, floor) [m/s]
   max_creep: 2.0               # |creep| above this stops the run as runaway wheel spin [-]

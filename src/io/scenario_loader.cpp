@@ -28,7 +28,7 @@ bool isWholeStepMultiple(double ratio) { return ratio >= 1.0 - 1e-9 && std::fabs
 
 const std::vector<std::string> kModels = {"single_wheelset", "locomotive"};
 
-void readSimulation(const ConfigNode& node, Scenario& sc) {
+void readSimulation(const ConfigNode& node, Scenario& sc, const std::string& default_integrator) {
   SimulationSettings& sim = sc.simulation;
   sim.duration_s = node.number("duration_s", NumberRule::above(0.0, 1e6, "s"));
   sim.step_s = node.number("step_s", NumberRule::above(0.0, 0.1, "s"));
@@ -50,9 +50,8 @@ void readSimulation(const ConfigNode& node, Scenario& sc) {
   sim.control_every_steps = static_cast<int>(std::lround(ratio));
   sim.creep_speed_floor_m_s = node.number("creep_speed_floor_m_s", 0.5, NumberRule::above(0.0, 10.0, "m/s"));
   sim.max_creep = node.number("max_creep", 2.0, NumberRule::above(0.0, 1e3, "1"));
-  // Heun, the scheme every documented result was computed with (docs/performance.md has the
-  // measured cost and error of the others); the single wheelset has Heun alone.
-  sim.integrator = integratorFromName(node.choice("integrator", "heun", integratorNames()));
+  // docs/performance.md has the measured cost and error of each; the single wheelset has Heun alone.
+  sim.integrator = integratorFromName(node.choice("integrator", default_integrator, integratorNames()));
   sim.integrator_accuracy = node.number("integrator_accuracy", 1e-3, NumberRule::between(1e-12, 0.1, "1"));
   // The multirate scheme's body step: by default the whole multiple of the step nearest 5 ms
   // (docs/performance.md: its accuracy and cost, and the bodies' stability limit).
@@ -446,7 +445,11 @@ Scenario loadFrom(const ConfigNode& root, const std::string& name) {
   sc.name = name;
   sc.description = root.text("description", "");
   sc.model = root.choice("model", kModels);
-  readSimulation(root.child("simulation"), sc);
+  // The scheme's default follows the model (docs/performance.md): the multirate scheme for the
+  // planar full model, Heun for the spatial one and the single wheelset.
+  const bool planar_locomotive = sc.model == "locomotive" && root.has("locomotive_model") &&
+                                 readModelDimensions(root.child("locomotive_model")) == ModelDimensions::Planar;
+  readSimulation(root.child("simulation"), sc, planar_locomotive ? "multirate" : "heun");
   readOutput(root, sc);
   readMotion(root.child("motion"), sc);
   if (sc.model == "locomotive") {
