@@ -10,7 +10,8 @@ model: locomotive
 
 simulation:
   duration_s: 10.0             # [s]
-  step_s: 0.0005               # the wheelsets' step [s] (multirate scheme; bodies at body_step_s, 5 ms): as its spatial twin (docs/model.md, "Step")
+  step_s: 0.0005               # fixed Heun step [s]: as its spatial twin (docs/model.md, "Step")
+  integrator: heun             # the spatial twin's scheme (the planar model's default is multirate): the same run in the plane
   control_period_s: 0.001      # controller sample period [s], a whole multiple of step_s
   creep_speed_floor_m_s: 0.5   # creep = (w r - V)/max(|V|, floor) [m/s]
   max_creep: 2.0               # |creep| above this stops the run as runaway wheel spin [-]
