@@ -390,12 +390,17 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
     applied = torque_start;
     const bool row_kept = n % kept_every == 0 || n == steps;
     const bool body_step_start = n % body_every == 0;
-    // The multirate scheme starts a body step from the realisation that ended the last one.
-    const bool realised_here = !multirate || row_kept || n == 0;
+    // The multirate scheme realises the whole system at the ends of its body steps (there the
+    // row shows that realisation: the positions of the state, the slow bodies' forces and
+    // accelerations at the speeds the scheme predicted for them) and for a kept row in between.
+    const bool body_boundary = body_step_start || n == steps;
+    const bool realised_here = !multirate || n == 0 || (row_kept && !body_boundary);
     if (realised_here) {
       q0 = state.getQ();
       u0 = state.getU();
       evaluate(t, q0, u0, qdot0, udot0);
+    } else if (body_boundary) {
+      udot0 = udot_body_end;
     }
     if (multirate) multirate->evaluate(t, state.getQ(), state.getU(), applied);
     if (n % sim.control_every_steps == 0 || n == steps) {
@@ -476,6 +481,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
         multirate->advanceWheelsets(t + j * hs, into * h + j * hs, hs, Ta, Tb, j == 0, q, u);
         Ta = Tb;
       }
+      state.setTime(t + h);
       if (into + 1 == body_every || n + 1 == steps) {  // the realisation at the body step's end
         q_pred = q;
         u_pred = u;
@@ -484,7 +490,6 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
         multirate->evaluate(t + h, q_pred, u_pred, torque_end);
         multirate->finishBodyStep(udot_body_end, state.updU());
       }
-      state.setTime(t + h);
       mechanics->finishStep();
     } else {
       const double hs = h / substeps;
