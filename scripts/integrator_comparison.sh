@@ -15,7 +15,9 @@ control=$(/usr/bin/python3 -c "import yaml,sys; s=yaml.safe_load(open(sys.argv[1
 fine=$(/usr/bin/python3 -c "print($step / 8)")
 "$locosim" run "$config" -o "$work/reference.h5" -q --no-plot --set simulation.integrator=heun \
   --set simulation.step_s="$fine" --set simulation.control_period_s="$control" --set output.sample_period_s=0.001 >/dev/null
-for scheme in heun semi_implicit_euler rk_merson semi_explicit_euler2; do
+for scheme in heun semi_implicit_euler rk_merson semi_explicit_euler2 multirate; do
+  # The multirate scheme is the planar model's alone.
+  if [ "$scheme" = multirate ] && grep -q '^ *dimensions: *spatial' "$config"; then continue; fi
   start=$(date +%s.%N)
   "$locosim" run "$config" -o "$work/$scheme.h5" -q --no-plot --set simulation.integrator="$scheme" \
     --set output.sample_period_s=0.001 >/dev/null
