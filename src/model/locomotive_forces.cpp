@@ -79,7 +79,7 @@ void LocomotiveForces::updateRailSurface(double t, const std::array<double, Loco
 }
 
 WheelsetWrenches LocomotiveForces::wheelsetWrenches(int axle, double t, const BodyMotion& wheelset, const BodyMotion& bogie,
-                                                    double torque) const {
+                                                    double torque, bool creep_slope) const {
   WheelsetWrenches out;
   out.on_wheelset = out.on_bogie = SpatialVec(Vec3(0), Vec3(0));
   // The primary suspension elements between this wheelset and its bogie (axial_spring_damper.h).
@@ -113,12 +113,16 @@ WheelsetWrenches LocomotiveForces::wheelsetWrenches(int axle, double t, const Bo
     const int condition = settings_.friction_schedule.conditionAt(t, centre[0]);
     const PolachFriction friction = surface_.friction(axle, condition);
     const double F = polachCreepForce(Q, creep, slip_velocity, settings_.patch, friction);
-    // Local creep slope for the step-size guard (one extra evaluation per wheel).
-    const double ds = 1e-4 + 1e-3 * std::fabs(creep);
-    const double F2 = polachCreepForce(Q, creep + ds, slip_velocity + ds * std::max(std::fabs(ground_speed),
-                                                                                     settings_.creep_speed_floor_m_s),
-                                       settings_.patch, friction);
-    wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, std::fabs(F2 - F) / ds, condition,
+    // Local creep slope for the step-size guard (one extra evaluation per wheel), where asked.
+    double slope = wheels_[wheel].creep_slope_N;
+    if (creep_slope) {
+      const double ds = 1e-4 + 1e-3 * std::fabs(creep);
+      const double F2 = polachCreepForce(Q, creep + ds, slip_velocity + ds * std::max(std::fabs(ground_speed),
+                                                                                       settings_.creep_speed_floor_m_s),
+                                         settings_.patch, friction);
+      slope = std::fabs(F2 - F) / ds;
+    }
+    wheels_[wheel] = WheelContact{Q, creep, slip_velocity, F, ground_speed, slope, condition,
                                   friction.mu_static, surface_.cleaningLevel(axle), surface_.sandLevel(axle)};
     // Force at the contact point below the wheel centre = force at the centre + moment.
     const Vec3 contact_force(F, 0, Q);

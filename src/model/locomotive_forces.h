@@ -71,8 +71,10 @@ class LocomotiveForces : public SimTK::Force::Custom::Implementation {
   /// contact and Polach creep forces, the motor and its reaction. calcForce uses it for every
   /// wheelset; the multirate scheme (model/multirate_wheelsets.h) between its body steps. It
   /// updates wheels() of the axle's two wheels and the readings of its elements.
+  /// `creep_slope`: also the wheels' local creep slope |dF/ds| (one more Polach evaluation per
+  /// wheel) for the low-speed guard; without it wheels() keep the last one.
   WheelsetWrenches wheelsetWrenches(int axle, double t, const BodyMotion& wheelset, const BodyMotion& bogie,
-                                    double torque) const;
+                                    double torque, bool creep_slope = true) const;
   /// The rail-cleaning and sanding levels for axles at `axle_x` [m] running at `carbody_speed_m_s`
   /// (nothing while neither is on); before wheelsetWrenches of the same instant.
   void updateRailSurface(double t, const std::array<double, LocomotiveDescription::kAxles>& axle_x,

@@ -487,7 +487,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
         u_pred = u;
         applied = torque_end;
         evaluate(t + h, q_pred, u_pred, qdot1, udot_body_end);
-        multirate->evaluate(t + h, q_pred, u_pred, torque_end);
+        multirate->evaluate(t + h, q_pred, u_pred, torque_end, false);
         multirate->finishBodyStep(udot_body_end, state.updU());
       }
       mechanics->finishStep();

@@ -51,7 +51,7 @@ BodyMotion MultirateWheelsets::motion(int body, const double* q, const double* u
 }
 
 void MultirateWheelsets::evaluate(double t, const SimTK::Vector& q_vector, const SimTK::Vector& u_vector,
-                                  const AxleTorques& torque) {
+                                  const AxleTorques& torque, bool creep_slope) {
   const double* q = data(q_vector);
   const double* u = data(u_vector);
   std::array<double, kAxles> axle_x{};
@@ -63,7 +63,7 @@ void MultirateWheelsets::evaluate(double t, const SimTK::Vector& q_vector, const
   for (int a = 0; a < kAxles; ++a) {
     const int body = LocomotiveDescription::wheelsetBody(a);
     const int b = description_.bogieOfAxle(a);
-    const WheelsetWrenches w = forces_.wheelsetWrenches(a, t, motion(body, q, u), bogie[b], torque[a]);
+    const WheelsetWrenches w = forces_.wheelsetWrenches(a, t, motion(body, q, u), bogie[b], torque[a], creep_slope);
     // The generalized forces of a wrench about the origin: (−M_y, F_x, F_z); the response
     // matrices take (M_y, F_x, F_z) and carry the sign.
     acceleration_[a] = bodies_[body].response * planarWrench(w.on_wheelset) + gravity_acceleration_[a];
@@ -114,7 +114,7 @@ void MultirateWheelsets::advanceWheelsets(double t, double tau, double hs, const
   }
   const std::array<Vec3, 2> r0 = reaction_;
   placeBodies(tau + hs, q_vector, u_vector);
-  evaluate(t + hs, q_vector, u_vector, torque_end);
+  evaluate(t + hs, q_vector, u_vector, torque_end, false);  // the guard reads the slope at step starts
   for (int a = 0; a < kAxles; ++a) {
     const int k = bodies_[LocomotiveDescription::wheelsetBody(a)].index;
     for (int j = 0; j < 3; ++j) {

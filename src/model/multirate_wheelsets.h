@@ -51,7 +51,9 @@ class MultirateWheelsets {
   /// Every wheelset's forces at time t for the positions q and speeds u (bogies where q, u put
   /// them), with the motor torques `torque`: updates the force element's wheels() and element
   /// readings of the wheelsets, and this step's wheelset accelerations and bogie reactions.
-  void evaluate(double t, const SimTK::Vector& q, const SimTK::Vector& u, const AxleTorques& torque);
+  /// `creep_slope`: the wheels' creep slopes too (the low-speed guard's, at a step's start).
+  void evaluate(double t, const SimTK::Vector& q, const SimTK::Vector& u, const AxleTorques& torque,
+                bool creep_slope = true);
   /// Body `b` (LocomotiveDescription order) as this scheme sees it.
   const PlanarBody& body(int b) const { return bodies_[b]; }
   /// The wheelsets' generalized accelerations of the last evaluate() (−ω̇_y, a_x, a_z per axle).
