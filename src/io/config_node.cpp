@@ -281,7 +281,14 @@ std::string plainScalarProblem(const YAML::Node& node, const std::string& kind) 
   return "";
 }
 
-bool matches(const std::string& text, const char* pattern) { return std::regex_match(text, std::regex(pattern)); }
+bool matches(const std::string& text, const std::regex& pattern) { return std::regex_match(text, pattern); }
+
+// The number syntaxes, compiled once (a config has hundreds of numbers; a sweep loads many configs).
+const std::regex& leadingZeroNumber() { static const std::regex r("[-+]?0[0-9].*"); return r; }
+const std::regex& decimalNumber() { static const std::regex r("[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?"); return r; }
+const std::regex& radixPrefixInteger() { static const std::regex r("[-+]?0[xXoObB].*"); return r; }
+const std::regex& leadingZeroInteger() { static const std::regex r("[-+]?0[0-9]+"); return r; }
+const std::regex& decimalInteger() { static const std::regex r("[-+]?[0-9]+"); return r; }
 
 /// A decimal number: optional sign, digits with an optional fraction, optional exponent; no
 /// leading zero before another digit (010 would be octal in some YAML readers).
@@ -289,8 +296,8 @@ std::string parseNumber(const YAML::Node& node, double& out) {
   std::string problem = plainScalarProblem(node, "a number");
   if (!problem.empty()) return problem;
   const std::string& text = node.Scalar();
-  if (matches(text, "[-+]?0[0-9].*")) return "has a leading zero (octal-looking); write decimal numbers without it";
-  if (!matches(text, "[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?")) return "is not a number";
+  if (matches(text, leadingZeroNumber())) return "has a leading zero (octal-looking); write decimal numbers without it";
+  if (!matches(text, decimalNumber())) return "is not a number";
   try {
     std::size_t used = 0;
     out = std::stod(text, &used);
@@ -308,9 +315,9 @@ std::string parseInteger(const YAML::Node& node, long long& out) {
   std::string problem = plainScalarProblem(node, "an integer");
   if (!problem.empty()) return problem;
   const std::string& text = node.Scalar();
-  if (matches(text, "[-+]?0[xXoObB].*")) return "is not a decimal integer (hexadecimal, octal and binary are not accepted)";
-  if (matches(text, "[-+]?0[0-9]+")) return "has a leading zero (octal-looking); write decimal integers without it";
-  if (!matches(text, "[-+]?[0-9]+")) return "is not an integer";
+  if (matches(text, radixPrefixInteger())) return "is not a decimal integer (hexadecimal, octal and binary are not accepted)";
+  if (matches(text, leadingZeroInteger())) return "has a leading zero (octal-looking); write decimal integers without it";
+  if (!matches(text, decimalInteger())) return "is not an integer";
   try {
     out = std::stoll(text);
   } catch (const std::exception&) {
