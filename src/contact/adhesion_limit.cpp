@@ -81,18 +81,27 @@ double bestGridCreep(double normal_load_N, double speed_m_s, const ContactPatch&
 const AdhesionOptimum& AdhesionOptimumCache::get(double normal_load_N, double speed_m_s, int condition,
                                                  const ContactPatch& patch, const PolachFriction& friction) {
   // The same inputs as the last call give the same keys (a held speed, a constant load).
-  if (speed_m_s == last_speed_ && normal_load_N == last_load_ && condition == condition_key_) return value_;
+  if (speed_m_s == last_speed_ && normal_load_N == last_load_ && condition == entries_[last_].condition)
+    return entries_[last_].value;
   last_speed_ = speed_m_s;
   last_load_ = normal_load_N;
   const long long speed_key = std::llround(std::fabs(speed_m_s) / speed_resolution_);
   const long long load_key = std::llround(normal_load_N / load_resolution_);
-  if (speed_key != speed_key_ || load_key != load_key_ || condition != condition_key_) {
-    speed_key_ = speed_key;
-    load_key_ = load_key;
-    condition_key_ = condition;
-    value_ = findAdhesionOptimum(load_key * load_resolution_, speed_key * speed_resolution_, patch, friction);
+  for (int i = 0; i < kEntries; ++i) {
+    const Entry& e = entries_[i];
+    if (e.speed_key == speed_key && e.load_key == load_key && e.condition == condition) {
+      last_ = i;
+      return e.value;
+    }
   }
-  return value_;
+  Entry& e = entries_[next_];
+  e.speed_key = speed_key;
+  e.load_key = load_key;
+  e.condition = condition;
+  e.value = findAdhesionOptimum(load_key * load_resolution_, speed_key * speed_resolution_, patch, friction);
+  last_ = next_;
+  next_ = (next_ + 1) % kEntries;
+  return e.value;
 }
 
 }  // namespace locosim

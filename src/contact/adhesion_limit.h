@@ -38,12 +38,20 @@ class AdhesionOptimumCache {
                              const ContactPatch& patch, const PolachFriction& friction);
 
  private:
+  // The last few keys' optima, so inputs that flicker across a key's boundary (a load swinging
+  // by a few hundred newtons about it) do not search again at each flicker.
+  struct Entry {
+    long long speed_key = -1, load_key = -1;
+    int condition = -1;
+    AdhesionOptimum value;
+  };
+  static constexpr int kEntries = 4;
   double speed_resolution_;
   double load_resolution_;
-  long long speed_key_ = -1, load_key_ = -1;
-  int condition_key_ = -1;
-  double last_speed_ = 0.0, last_load_ = -1.0;  // the last call's inputs (condition: condition_key_)
-  AdhesionOptimum value_;
+  Entry entries_[kEntries];
+  int last_ = 0;                                 // the entry the last call returned
+  int next_ = 0;                                 // the entry the next new key replaces
+  double last_speed_ = 0.0, last_load_ = -1.0;  // the last call's inputs (condition: its entry's)
 };
 
 }  // namespace locosim
