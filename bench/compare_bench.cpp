@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -18,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "core/parallel_runs.h"
+#include "core/run_cost_estimate.h"
 #include "core/scenario_runner.h"
 #include "io/hdf5_result_writer.h"
 #include "io/variant_config.h"
@@ -48,29 +51,29 @@ std::vector<locosim::Scenario> variantScenarios() {
   return scenarios;
 }
 
-/// Runs every variant, `jobs` at a time (a pool of threads taking the next variant, as `compare`).
-void runVariants(benchmark::State& state, int jobs) {
+/// Runs every variant, `jobs` at a time, as `compare` does (core/parallel_runs.h: the costliest
+/// first, a pool of threads taking the next variant, the writers encoding in the background only
+/// while a core is spare).
+void runVariants(benchmark::State& state, std::size_t jobs) {
   const std::vector<locosim::Scenario> scenarios = variantScenarios();
+  std::vector<double> costs;
+  for (const locosim::Scenario& s : scenarios) costs.push_back(locosim::estimatedRunCost_s(s));
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   locosim::bench::RunTotals totals;
   for (auto _ : state) {
     std::vector<locosim::RunSummary> summaries(scenarios.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t i = next++; i < scenarios.size(); i = next++) {
-        const std::string output =
-            "/tmp/locosim_bench_" + scenarios[i].name + "_" + std::to_string(getpid()) + ".h5";
-        {
-          locosim::Hdf5ResultWriter writer(output);
-          writer.setOutputSettings(scenarios[i].output);
-          summaries[i] = locosim::runScenario(scenarios[i], writer);
-        }
-        std::remove(output.c_str());
+    auto run = [&](std::size_t i, const std::atomic<bool>& spare_core) {
+      const std::string output = "/tmp/locosim_bench_" + scenarios[i].name + "_" + std::to_string(getpid()) + ".h5";
+      {
+        locosim::Hdf5ResultWriter writer(output);
+        writer.setOutputSettings(scenarios[i].output);
+        writer.setBackgroundEncoding(&spare_core);
+        summaries[i] = locosim::runScenario(scenarios[i], writer);
       }
+      std::remove(output.c_str());
     };
     const auto start = std::chrono::steady_clock::now();
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
+    locosim::runInParallel(costs, jobs, cores, run);
     totals.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (const locosim::RunSummary& s : summaries) totals.add(s);
   }

@@ -19,7 +19,9 @@ add_library(locosim_lib STATIC
   control/traction_controller.cpp
   control/axle_slip_detector.cpp
   control/traction_supervisor.cpp
+  core/parallel_runs.cpp
   core/provenance.cpp
+  core/run_cost_estimate.cpp
   core/scenario_runner.cpp
   io/channel_layout.cpp
   io/comparison_metrics.cpp

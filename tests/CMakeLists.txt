@@ -24,7 +24,9 @@ add_executable(locosim_tests
   control/traction_supervisor_test.cpp
   model/supervisor_model_test.cpp
   core/heun_test.cpp
+  core/parallel_runs_test.cpp
   core/provenance_test.cpp
+  core/run_cost_estimate_test.cpp
   core/simbody_ndebug_test.cpp
   io/channel_layout_test.cpp
   io/chunk_encoder_test.cpp

@@ -1,7 +1,9 @@
 // locosim — `locosim compare CONFIG --variants control:drive,… [-o DIR]`.
 // Owns: turning one scenario into one run per variant (control configuration and drive set
 // in the config text, so each variant is validated and resolved as its own config), running
-// the variants in parallel (-j at a time, default the number of cores), one HDF5 file per variant,
+// the variants in parallel (-j at a time, default the number of cores; the costliest first, each
+// writer encoding on its run's own thread while every core has a run: core/parallel_runs.h),
+// one HDF5 file per variant,
 // and the summary table (CSV and Markdown) built from the variants' result files by
 // io/run_summary_table.h (their /summary figures, with the provenance header and the list of the
 // files); then the comparison plot, if the plot
@@ -36,6 +38,8 @@
 #include "cli/plot_script.h"
 #include "control/traction_controller.h"
 #include "core/errors.h"
+#include "core/parallel_runs.h"
+#include "core/run_cost_estimate.h"
 #include "core/scenario_runner.h"
 #include "core/units.h"
 #include "io/run_summary_table.h"
@@ -208,12 +212,13 @@ int compareCommand(const CompareOptions& options) {
   std::fflush(stdout);
   const std::atomic<bool>& stop = installStopSignals();
   const auto start = std::chrono::steady_clock::now();
-  auto runVariant = [&](Variant& v) {
+  auto runVariant = [&](Variant& v, const std::atomic<bool>& spare_core) {
     const auto begin = std::chrono::steady_clock::now();
     try {
       if (stopRequested()) throw RunCancelled("not started");
       Hdf5ResultWriter writer(v.output);
       writer.setOutputSettings(v.scenario.output);
+      writer.setBackgroundEncoding(&spare_core);
       limitResultSize(writer, v.scenario, options.max_output_gb);
       RunMonitor monitor;
       monitor.cancel = &stop;
@@ -233,14 +238,11 @@ int compareCommand(const CompareOptions& options) {
     }
     v.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   };
-  // A pool of `jobs` threads, each taking the next variant not yet started.
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> threads;
-  for (std::size_t j = 0; j < jobs; ++j)
-    threads.emplace_back([&] {
-      for (std::size_t i = next++; i < variants.size(); i = next++) runVariant(variants[i]);
-    });
-  for (auto& thread : threads) thread.join();
+  // A pool of `jobs` threads, each taking the next variant not yet started, the costliest first.
+  std::vector<double> costs;
+  for (const Variant& v : variants) costs.push_back(estimatedRunCost_s(v.scenario));
+  runInParallel(costs, jobs, cores,
+                [&](std::size_t i, const std::atomic<bool>& spare_core) { runVariant(variants[i], spare_core); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double sum = 0.0;
   if (stopRequested()) {

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <atomic>
 #include <condition_variable>
 #include <cstring>
@@ -204,6 +205,11 @@ struct Hdf5ResultWriter::File {
   /// Queued blocks beyond this make the run encode too (bounds the memory when the run
   /// produces rows faster than one thread encodes them).
   std::size_t max_queued_blocks = 4;
+  /// Null or true: the background thread encodes; false: the run's thread alone.
+  const std::atomic<bool>* background_allowed = nullptr;
+  bool backgroundAllowed() const {
+    return background_allowed == nullptr || background_allowed->load(std::memory_order_relaxed);
+  }
 
   /// Per encoding thread: its compressor and conversion buffers.
   struct Scratch {
@@ -381,7 +387,10 @@ struct Hdf5ResultWriter::File {
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
       if (stop) return;
-      if (!workOnce(lock, background_scratch)) changed.wait(lock);
+      if (!backgroundAllowed())
+        changed.wait_for(lock, std::chrono::milliseconds(10));  // the flag is polled, not signalled
+      else if (!workOnce(lock, background_scratch))
+        changed.wait(lock);
     }
   }
 
@@ -401,13 +410,14 @@ struct Hdf5ResultWriter::File {
   }
 
   /// Queues the filled block for encoding and starts filling another one. With too many blocks
-  /// queued the run's thread encodes too, until the queue is short again.
+  /// queued the run's thread encodes too, until the queue is short again; with the background
+  /// thread not allowed to, until every queued block is in the file.
   void handOff() {
     std::unique_lock<std::mutex> lock(mutex);
     if (error) std::rethrow_exception(error);
     queue.push_back(std::move(filling));
     changed.notify_all();
-    while (!error && queue.size() > max_queued_blocks)
+    while (!error && (queue.size() > max_queued_blocks || (!backgroundAllowed() && !queue.empty())))
       if (!workOnce(lock, caller_scratch)) changed.wait(lock);
     if (error) std::rethrow_exception(error);
     if (!spare.empty()) {
@@ -645,6 +655,7 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
     out.source = static_cast<int>(s);
   }
   f.filling = f.newBlock();
+  f.background_allowed = background_allowed_;
   f.thread = std::thread([&f] { f.runWriter(); });
 }
 

@@ -19,6 +19,7 @@
 // The HDF5 library is kept out of this header.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -41,6 +42,14 @@ class Hdf5ResultWriter : public ResultSink {
   /// before begin().
   void setOutputSettings(const OutputSettings& settings) { settings_ = settings; }
   const OutputSettings& outputSettings() const { return settings_; }
+
+  /// Encodes on the background thread only while `*allowed` is true (checked at every block
+  /// and, while false, at least every 10 ms); while it is false the run's thread encodes and
+  /// writes each block as it fills. Null (the default): always in the background. Several
+  /// runs sharing the cores (`locosim compare`) pass a flag that is true only while a core
+  /// has no run of its own. The file's contents do not depend on it. Call before begin();
+  /// `*allowed` must outlive the writer.
+  void setBackgroundEncoding(const std::atomic<bool>* allowed) { background_allowed_ = allowed; }
 
   /// Creates the datasets. An output.groups entry the layout has no channels for is a
   /// ConfigError listing the groups it has.
@@ -83,6 +92,7 @@ class Hdf5ResultWriter : public ResultSink {
   long long expected_rows_ = -1;
   double limit_bytes_ = 0.0;
   std::string limit_option_;
+  const std::atomic<bool>* background_allowed_ = nullptr;
   std::unique_ptr<File> file_;
   bool committed_ = false;
 };

@@ -6,6 +6,7 @@
 #include <H5Cpp.h>
 #include <H5DSpublic.h>
 
+#include <atomic>
 #include <filesystem>
 #include <thread>
 #include <string>
@@ -169,6 +170,38 @@ TEST(Hdf5ResultWriter, WritersInParallelThreadsProduceCompleteFiles) {
     creep.read(values.data(), H5::PredType::NATIVE_DOUBLE);
     EXPECT_DOUBLE_EQ(values[3 * (rows - 1)], double(w)) << path;
     EXPECT_EQ(readStringAttribute(file.openGroup("/"), "writer"), std::to_string(w));
+    file.close();
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(Hdf5ResultWriter, EncodingOnTheRunsThreadWritesTheSameValues) {
+  // Background encoding off, switched on and off while the rows come, and on: every file holds
+  // every row's values, whichever thread encoded them.
+  const int rows = 2003;  // many blocks of 16 rows and a partial last one
+  const ChannelLayout layout = richLayout();
+  for (int mode = 0; mode < 3; ++mode) {
+    const std::string path = temporaryName("locosim_writer_encoding_" + std::to_string(mode));
+    std::atomic<bool> allowed{mode == 2};
+    {
+      Hdf5ResultWriter writer(path, 16);
+      writer.setBackgroundEncoding(&allowed);
+      writer.begin(layout);
+      for (int r = 0; r < rows; ++r) {
+        if (mode == 1 && r % 300 == 0) allowed = !allowed;
+        writer.appendRow(richRow(r).data());
+      }
+      writer.commit();
+    }
+    H5::H5File file(path, H5F_ACC_RDONLY);
+    const std::vector<double> speed = readDoubles(file.openDataSet("/vehicle/speed"));
+    const std::vector<double> load = readDoubles(file.openDataSet("/wheels/normal_load"));
+    ASSERT_EQ(speed.size(), static_cast<std::size_t>(rows)) << "mode " << mode;
+    ASSERT_EQ(load.size(), static_cast<std::size_t>(4 * rows)) << "mode " << mode;
+    for (int r = 0; r < rows; ++r) {
+      ASSERT_EQ(speed[r], 10.0 + r) << "mode " << mode << ", row " << r;
+      ASSERT_EQ(load[4 * r + 3], 4000.0 + r) << "mode " << mode << ", row " << r;
+    }
     file.close();
     std::filesystem::remove(path);
   }
