@@ -2,11 +2,14 @@
 // (one PI controller for the locomotive, per bogie and per axle on the AC torque-source drive,
 // and per axle on induction motors), built as `compare` builds them (io/variant_config.h), each
 // written to its own HDF5 file at the config's output settings, run one after the other and two
-// at a time. Counters: `wall_s` (all four variants), `runs_per_hour`, `real_time_factor`
-// (simulated seconds of all variants per wall second) and `cost_per_step_us` (wall microseconds
-// per integration step of all variants).
+// at a time (scheduled as `compare` schedules them, and for reference with every writer encoding
+// in the background). Counters: `wall_s` (all four variants), `cpu_s` (the process's CPU time),
+// `busiest_thread_cpu_s` (the CPU time of the busiest run thread: the wall time on cores of
+// their own), `runs_per_hour`, `real_time_factor` (simulated seconds of all variants per wall
+// second) and `cost_per_step_us` (wall microseconds per integration step of all variants).
 #include <benchmark/benchmark.h>
 
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +17,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -51,42 +56,78 @@ std::vector<locosim::Scenario> variantScenarios() {
   return scenarios;
 }
 
+/// CPU time of the calling thread or of the whole process [s].
+double cpuSeconds(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 /// Runs every variant, `jobs` at a time, as `compare` does (core/parallel_runs.h: the costliest
 /// first, a pool of threads taking the next variant, the writers encoding in the background only
-/// while a core is spare).
-void runVariants(benchmark::State& state, std::size_t jobs) {
+/// while a core is spare), or with the writers always encoding in the background
+/// (`background_writers`, the reference). Besides the wall time it reports the process's CPU
+/// time (`cpu_s`) and, when the writers follow the spare cores, the CPU time of the busiest pool
+/// thread (`busiest_thread_cpu_s`): the wall time the runs would take on cores of their own
+/// (serially the background writer has the other core; two at a time each run encodes on its
+/// own thread until the other core is spare; a shared machine stretches the wall time, much
+/// less the CPU time).
+void runVariants(benchmark::State& state, std::size_t jobs, bool background_writers) {
   const std::vector<locosim::Scenario> scenarios = variantScenarios();
   std::vector<double> costs;
   for (const locosim::Scenario& s : scenarios) costs.push_back(locosim::estimatedRunCost_s(s));
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   locosim::bench::RunTotals totals;
+  double cpu_s = 0.0, busiest_s = 0.0;
   for (auto _ : state) {
     std::vector<locosim::RunSummary> summaries(scenarios.size());
+    std::mutex mutex;
+    std::map<std::thread::id, double> thread_cpu_s;
     auto run = [&](std::size_t i, const std::atomic<bool>& spare_core) {
+      const double thread_start = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
       const std::string output = "/tmp/locosim_bench_" + scenarios[i].name + "_" + std::to_string(getpid()) + ".h5";
       {
         locosim::Hdf5ResultWriter writer(output);
         writer.setOutputSettings(scenarios[i].output);
-        writer.setBackgroundEncoding(&spare_core);
+        if (!background_writers) writer.setBackgroundEncoding(&spare_core);
         summaries[i] = locosim::runScenario(scenarios[i], writer);
       }
       std::remove(output.c_str());
+      std::lock_guard<std::mutex> lock(mutex);
+      thread_cpu_s[std::this_thread::get_id()] += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - thread_start;
     };
+    const double process_start = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     const auto start = std::chrono::steady_clock::now();
     locosim::runInParallel(costs, jobs, cores, run);
     totals.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu_s += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - process_start;
+    double busiest = 0.0;
+    for (const auto& entry : thread_cpu_s) busiest = std::max(busiest, entry.second);
+    busiest_s += busiest;
     for (const locosim::RunSummary& s : summaries) totals.add(s);
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["wall_s"] = totals.wall_s / iterations;
+  state.counters["cpu_s"] = cpu_s / iterations;
+  if (!background_writers) state.counters["busiest_thread_cpu_s"] = busiest_s / iterations;
   state.counters["runs_per_hour"] = 3600.0 * static_cast<double>(scenarios.size()) * iterations / totals.wall_s;
   totals.report(state);
 }
 
-void BM_CompareCase1Locomotive_FourVariants_Serial(benchmark::State& state) { runVariants(state, 1); }
+void BM_CompareCase1Locomotive_FourVariants_Serial(benchmark::State& state) { runVariants(state, 1, false); }
 BENCHMARK(BM_CompareCase1Locomotive_FourVariants_Serial)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-void BM_CompareCase1Locomotive_FourVariants_TwoJobs(benchmark::State& state) { runVariants(state, 2); }
+void BM_CompareCase1Locomotive_FourVariants_TwoJobs(benchmark::State& state) { runVariants(state, 2, false); }
 BENCHMARK(BM_CompareCase1Locomotive_FourVariants_TwoJobs)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// The reference: two at a time with every writer encoding in the background (compare before it
+// followed the spare cores).
+void BM_CompareCase1Locomotive_FourVariants_TwoJobsBackgroundWriters(benchmark::State& state) {
+  runVariants(state, 2, true);
+}
+BENCHMARK(BM_CompareCase1Locomotive_FourVariants_TwoJobsBackgroundWriters)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
