@@ -4,8 +4,8 @@
 // written to its own HDF5 file at the config's output settings, run one after the other and two
 // at a time (scheduled as `compare` schedules them, and for reference with every writer encoding
 // in the background). Counters: `wall_s` (all four variants), `cpu_s` (the process's CPU time),
-// `busiest_thread_cpu_s` (the CPU time of the busiest run thread: the wall time on cores of
-// their own), `runs_per_hour`, `real_time_factor` (simulated seconds of all variants per wall
+// `own_cores_wall_s` (the busiest run thread's wall time less its waits for a core: the wall
+// time on cores of their own), `runs_per_hour`, `real_time_factor` (simulated seconds of all variants per wall
 // second) and `cost_per_step_us` (wall microseconds per integration step of all variants).
 #include <benchmark/benchmark.h>
 
@@ -56,35 +56,45 @@ std::vector<locosim::Scenario> variantScenarios() {
   return scenarios;
 }
 
-/// CPU time of the calling thread or of the whole process [s].
-double cpuSeconds(clockid_t clock) {
+/// CPU time of the whole process [s].
+double processCpuSeconds() {
   timespec t{};
-  clock_gettime(clock, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The calling thread's time waiting for a core so far (Linux's schedstat: on the CPU, waiting
+/// on the run queue) [s]: time another process (or thread) had the core this one could use.
+double runQueueWaitSeconds() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  double on_cpu_ns = 0.0, waiting_ns = 0.0;
+  in >> on_cpu_ns >> waiting_ns;
+  return 1e-9 * waiting_ns;
 }
 
 /// Runs every variant, `jobs` at a time, as `compare` does (core/parallel_runs.h: the costliest
 /// first, a pool of threads taking the next variant, the writers encoding in the background only
 /// while a core is spare), or with the writers always encoding in the background
 /// (`background_writers`, the reference). Besides the wall time it reports the process's CPU
-/// time (`cpu_s`) and, when the writers follow the spare cores, the CPU time of the busiest pool
-/// thread (`busiest_thread_cpu_s`): the wall time the runs would take on cores of their own
-/// (serially the background writer has the other core; two at a time each run encodes on its
-/// own thread until the other core is spare; a shared machine stretches the wall time, much
-/// less the CPU time).
+/// time (`cpu_s`) and, when the writers follow the spare cores, `own_cores_wall_s`: the wall
+/// time of the busiest pool thread less its time waiting for a core, i.e. the wall time on
+/// cores of their own (serially the background writer has the other core; two at a time each
+/// run encodes on its own thread until a core is spare). A shared machine stretches `wall_s`;
+/// it hardly changes these two.
 void runVariants(benchmark::State& state, std::size_t jobs, bool background_writers) {
   const std::vector<locosim::Scenario> scenarios = variantScenarios();
   std::vector<double> costs;
   for (const locosim::Scenario& s : scenarios) costs.push_back(locosim::estimatedRunCost_s(s));
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   locosim::bench::RunTotals totals;
-  double cpu_s = 0.0, busiest_s = 0.0;
+  double cpu_s = 0.0, own_cores_s = 0.0;
   for (auto _ : state) {
     std::vector<locosim::RunSummary> summaries(scenarios.size());
     std::mutex mutex;
-    std::map<std::thread::id, double> thread_cpu_s;
+    std::map<std::thread::id, double> thread_busy_s;  // per pool thread: wall time less waiting for a core
     auto run = [&](std::size_t i, const std::atomic<bool>& spare_core) {
-      const double thread_start = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+      const auto run_start = std::chrono::steady_clock::now();
+      const double waited_before = runQueueWaitSeconds();
       const std::string output = "/tmp/locosim_bench_" + scenarios[i].name + "_" + std::to_string(getpid()) + ".h5";
       {
         locosim::Hdf5ResultWriter writer(output);
@@ -94,22 +104,24 @@ void runVariants(benchmark::State& state, std::size_t jobs, bool background_writ
       }
       std::remove(output.c_str());
       std::lock_guard<std::mutex> lock(mutex);
-      thread_cpu_s[std::this_thread::get_id()] += cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - thread_start;
+      thread_busy_s[std::this_thread::get_id()] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count() -
+          (runQueueWaitSeconds() - waited_before);
     };
-    const double process_start = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    const double process_start = processCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
     locosim::runInParallel(costs, jobs, cores, run);
     totals.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    cpu_s += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - process_start;
+    cpu_s += processCpuSeconds() - process_start;
     double busiest = 0.0;
-    for (const auto& entry : thread_cpu_s) busiest = std::max(busiest, entry.second);
-    busiest_s += busiest;
+    for (const auto& entry : thread_busy_s) busiest = std::max(busiest, entry.second);
+    own_cores_s += busiest;
     for (const locosim::RunSummary& s : summaries) totals.add(s);
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["wall_s"] = totals.wall_s / iterations;
   state.counters["cpu_s"] = cpu_s / iterations;
-  if (!background_writers) state.counters["busiest_thread_cpu_s"] = busiest_s / iterations;
+  if (!background_writers) state.counters["own_cores_wall_s"] = own_cores_s / iterations;
   state.counters["runs_per_hour"] = 3600.0 * static_cast<double>(scenarios.size()) * iterations / totals.wall_s;
   totals.report(state);
 }
