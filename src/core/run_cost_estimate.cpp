@@ -13,12 +13,11 @@ double stepCost_s(const Scenario& scenario) {
   if (scenario.model != "locomotive") return 0.21e-6;  // the single wheelset
   double heun = scenario.dimensions == ModelDimensions::Spatial ? 161e-6 : 73e-6;
   switch (scenario.simulation.integrator) {
-    case IntegratorChoice::Heun: break;
-    case IntegratorChoice::SemiImplicitEuler: heun *= 38.7 / 73.0; break;
-    case IntegratorChoice::RungeKuttaMerson: heun *= 210.9 / 73.0; break;
-    case IntegratorChoice::SemiExplicitEuler2: heun *= 125.3 / 73.0; break;
+    case IntegratorChoice::SemiImplicitEuler: return heun * 38.7 / 73.0;
+    case IntegratorChoice::RungeKuttaMerson: return heun * 210.9 / 73.0;
+    case IntegratorChoice::SemiExplicitEuler2: return heun * 125.3 / 73.0;
+    default: return heun;  // Heun, and a scheme without a measured cost here
   }
-  return heun;
 }
 
 /// CPU time of one row written, all groups [s]: about 400 values per full-model row (20 for the
