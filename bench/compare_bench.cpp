@@ -2,22 +2,30 @@
 // (one PI controller for the locomotive, per bogie and per axle on the AC torque-source drive,
 // and per axle on induction motors), built as `compare` builds them (io/variant_config.h), each
 // written to its own HDF5 file at the config's output settings, run one after the other and two
-// at a time. Counters: `wall_s` (all four variants), `runs_per_hour`, `real_time_factor`
-// (simulated seconds of all variants per wall second) and `cost_per_step_us` (wall microseconds
-// per integration step of all variants).
+// at a time (scheduled as `compare` schedules them, and for reference with every writer encoding
+// in the background). Counters: `wall_s` (all four variants), `cpu_s` (the process's CPU time),
+// `own_cores_wall_s` (the busiest run thread's wall time less its waits for a core: the wall
+// time on cores of their own), `runs_per_hour`, `real_time_factor` (simulated seconds of all variants per wall
+// second) and `cost_per_step_us` (wall microseconds per integration step of all variants).
 #include <benchmark/benchmark.h>
 
+#include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/parallel_runs.h"
+#include "core/run_cost_estimate.h"
 #include "core/scenario_runner.h"
 #include "io/hdf5_result_writer.h"
 #include "io/variant_config.h"
@@ -48,42 +56,90 @@ std::vector<locosim::Scenario> variantScenarios() {
   return scenarios;
 }
 
-/// Runs every variant, `jobs` at a time (a pool of threads taking the next variant, as `compare`).
-void runVariants(benchmark::State& state, int jobs) {
+/// CPU time of the whole process [s].
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The calling thread's time waiting for a core so far (Linux's schedstat: on the CPU, waiting
+/// on the run queue) [s]: time another process (or thread) had the core this one could use.
+double runQueueWaitSeconds() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  double on_cpu_ns = 0.0, waiting_ns = 0.0;
+  in >> on_cpu_ns >> waiting_ns;
+  return 1e-9 * waiting_ns;
+}
+
+/// Runs every variant, `jobs` at a time, as `compare` does (core/parallel_runs.h: the costliest
+/// first, a pool of threads taking the next variant, the writers encoding in the background only
+/// while a core is spare), or with the writers always encoding in the background
+/// (`background_writers`, the reference). Besides the wall time it reports the process's CPU
+/// time (`cpu_s`) and, when the writers follow the spare cores, `own_cores_wall_s`: the wall
+/// time of the busiest pool thread less its time waiting for a core, i.e. the wall time on
+/// cores of their own (serially the background writer has the other core; two at a time each
+/// run encodes on its own thread until a core is spare). A shared machine stretches `wall_s`;
+/// it hardly changes these two.
+void runVariants(benchmark::State& state, std::size_t jobs, bool background_writers) {
   const std::vector<locosim::Scenario> scenarios = variantScenarios();
+  std::vector<double> costs;
+  for (const locosim::Scenario& s : scenarios) costs.push_back(locosim::estimatedRunCost_s(s));
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   locosim::bench::RunTotals totals;
+  double cpu_s = 0.0, own_cores_s = 0.0;
   for (auto _ : state) {
     std::vector<locosim::RunSummary> summaries(scenarios.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t i = next++; i < scenarios.size(); i = next++) {
-        const std::string output =
-            "/tmp/locosim_bench_" + scenarios[i].name + "_" + std::to_string(getpid()) + ".h5";
-        {
-          locosim::Hdf5ResultWriter writer(output);
-          writer.setOutputSettings(scenarios[i].output);
-          summaries[i] = locosim::runScenario(scenarios[i], writer);
-        }
-        std::remove(output.c_str());
+    std::mutex mutex;
+    std::map<std::thread::id, double> thread_busy_s;  // per pool thread: wall time less waiting for a core
+    auto run = [&](std::size_t i, const std::atomic<bool>& spare_core) {
+      const auto run_start = std::chrono::steady_clock::now();
+      const double waited_before = runQueueWaitSeconds();
+      const std::string output = "/tmp/locosim_bench_" + scenarios[i].name + "_" + std::to_string(getpid()) + ".h5";
+      {
+        locosim::Hdf5ResultWriter writer(output);
+        writer.setOutputSettings(scenarios[i].output);
+        if (!background_writers) writer.setBackgroundEncoding(&spare_core);
+        summaries[i] = locosim::runScenario(scenarios[i], writer);
       }
+      std::remove(output.c_str());
+      std::lock_guard<std::mutex> lock(mutex);
+      thread_busy_s[std::this_thread::get_id()] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count() -
+          (runQueueWaitSeconds() - waited_before);
     };
+    const double process_start = processCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-    for (std::thread& t : threads) t.join();
+    locosim::runInParallel(costs, jobs, cores, run);
     totals.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu_s += processCpuSeconds() - process_start;
+    double busiest = 0.0;
+    for (const auto& entry : thread_busy_s) busiest = std::max(busiest, entry.second);
+    own_cores_s += busiest;
     for (const locosim::RunSummary& s : summaries) totals.add(s);
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["wall_s"] = totals.wall_s / iterations;
+  state.counters["cpu_s"] = cpu_s / iterations;
+  if (!background_writers) state.counters["own_cores_wall_s"] = own_cores_s / iterations;
   state.counters["runs_per_hour"] = 3600.0 * static_cast<double>(scenarios.size()) * iterations / totals.wall_s;
   totals.report(state);
 }
 
-void BM_CompareCase1Locomotive_FourVariants_Serial(benchmark::State& state) { runVariants(state, 1); }
+void BM_CompareCase1Locomotive_FourVariants_Serial(benchmark::State& state) { runVariants(state, 1, false); }
 BENCHMARK(BM_CompareCase1Locomotive_FourVariants_Serial)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-void BM_CompareCase1Locomotive_FourVariants_TwoJobs(benchmark::State& state) { runVariants(state, 2); }
+void BM_CompareCase1Locomotive_FourVariants_TwoJobs(benchmark::State& state) { runVariants(state, 2, false); }
 BENCHMARK(BM_CompareCase1Locomotive_FourVariants_TwoJobs)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// The reference: two at a time with every writer encoding in the background (compare before it
+// followed the spare cores).
+void BM_CompareCase1Locomotive_FourVariants_TwoJobsBackgroundWriters(benchmark::State& state) {
+  runVariants(state, 2, true);
+}
+BENCHMARK(BM_CompareCase1Locomotive_FourVariants_TwoJobsBackgroundWriters)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
