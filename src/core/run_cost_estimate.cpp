@@ -16,6 +16,7 @@ double stepCost_s(const Scenario& scenario) {
     case IntegratorChoice::SemiImplicitEuler: return heun * 38.7 / 73.0;
     case IntegratorChoice::RungeKuttaMerson: return heun * 210.9 / 73.0;
     case IntegratorChoice::SemiExplicitEuler2: return heun * 125.3 / 73.0;
+    case IntegratorChoice::Multirate: return heun * 14.0 / 73.0;
     default: return heun;  // Heun, and a scheme without a measured cost here
   }
 }
