@@ -26,6 +26,7 @@ add_library(locosim_lib STATIC
   io/config_node.cpp
   io/drive_config.cpp
   io/chunk_encoder.cpp
+  io/dimension_scale_links.cpp
   io/hdf5_result_writer.cpp
   io/output_target.cpp
   io/run_summary_table.cpp

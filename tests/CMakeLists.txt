@@ -28,6 +28,7 @@ add_executable(locosim_tests
   core/simbody_ndebug_test.cpp
   io/channel_layout_test.cpp
   io/chunk_encoder_test.cpp
+  io/dimension_scale_links_test.cpp
   io/config_loader_test.cpp
   io/hdf5_result_writer_test.cpp
   io/output_sampling_test.cpp

@@ -5,8 +5,8 @@
 // grows long or at commit, on the run's thread too; the datasets holding the same values (the
 // groups' copies of /time) share one encoded chunk. The encoded blocks go to the file in order,
 // each chunk whole (H5Dwrite_chunk) under the process-wide HDF5 lock, so several writers
-// (`locosim compare`) compress in parallel. Dimension scales come from HDF5's high-level
-// library (H5DS).
+// (`locosim compare`) compress in parallel. Dimension scales are made by HDF5's high-level
+// library (H5DSset_scale) and linked to the datasets by io/dimension_scale_links.h.
 #include "io/hdf5_result_writer.h"
 
 #include <H5Cpp.h>
@@ -26,6 +26,7 @@
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -36,6 +37,7 @@
 
 #include "core/errors.h"
 #include "io/chunk_encoder.h"
+#include "io/dimension_scale_links.h"
 
 namespace locosim {
 
@@ -200,7 +202,12 @@ struct Hdf5ResultWriter::File {
   std::deque<std::unique_ptr<Block>> queue;      // full blocks, oldest first, until written
   std::vector<std::unique_ptr<Block>> spare;     // written blocks, for reuse
   hsize_t rows_written = 0;
-  bool writing_file = false;        // a thread is writing the front blocks' chunks to the file
+  bool writing_file = false;        // a thread is working on the file (metadata or the front blocks' chunks)
+  /// The file's metadata work, in order: creating the datasets with their attributes and scales
+  /// (queued by begin()), then the attributes the run sets. Done by the background thread while
+  /// the run goes on (or by the run's thread at commit), before any chunk is written: the run
+  /// does not wait for HDF5's metadata.
+  std::deque<std::function<void()>> metadata;
   /// Queued blocks beyond this make the run encode too (bounds the memory when the run
   /// produces rows faster than one thread encodes them).
   std::size_t max_queued_blocks = 4;
@@ -303,7 +310,25 @@ struct Hdf5ResultWriter::File {
   /// file. False if there was nothing to do.
   bool workOnce(std::unique_lock<std::mutex>& lock, Scratch& scratch) {
     if (error) return false;
-    if (!writing_file && !queue.empty() && queue.front()->encoded == sources.size()) {
+    if (!writing_file && !metadata.empty()) {
+      writing_file = true;
+      std::function<void()> task = std::move(metadata.front());
+      metadata.pop_front();
+      lock.unlock();
+      std::exception_ptr failure;
+      try {
+        std::lock_guard<std::mutex> library(hdf5Library());
+        guarded(target, failed, task);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      lock.lock();
+      writing_file = false;
+      if (failure && !error) error = failure;
+      changed.notify_all();
+      return true;
+    }
+    if (!writing_file && metadata.empty() && !queue.empty() && queue.front()->encoded == sources.size()) {
       writing_file = true;
       std::exception_ptr failure;
       while (!queue.empty() && queue.front()->encoded == sources.size() && !failure) {
@@ -389,15 +414,17 @@ struct Hdf5ResultWriter::File {
   /// encoding or writing error.
   void drain() {
     std::unique_lock<std::mutex> lock(mutex);
-    while (!error && (!queue.empty() || writing_file))
+    while (!error && (!queue.empty() || !metadata.empty() || writing_file))
       if (!workOnce(lock, caller_scratch)) changed.wait(lock);
     if (error) std::rethrow_exception(error);
   }
 
-  /// Rethrows an error of the background thread, if any.
-  void checkError() {
+  /// Queues metadata work (HDF5 calls, run with the HDF5 lock held) for the background thread.
+  void queueMetadata(std::function<void()> task) {
     std::lock_guard<std::mutex> lock(mutex);
     if (error) std::rethrow_exception(error);
+    metadata.push_back(std::move(task));
+    changed.notify_all();
   }
 
   /// Queues the filled block for encoding and starts filling another one. With too many blocks
@@ -519,7 +546,6 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
                         "write fewer output.groups, or raise " + limit_option_);
   }
 
-  std::unique_lock<std::mutex> library(hdf5Library());
   f.layout = layout;
   f.block_rows = static_cast<hsize_t>(rows_per_block_);
   if (expected_rows_ > 0) {
@@ -532,7 +558,48 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   // At most about 64 MB of rows waiting to be encoded (at least two blocks).
   const double block_bytes = 8.0 * static_cast<double>(f.block_rows) * layout.rowSize();
   f.max_queued_blocks = static_cast<std::size_t>(std::max(2.0, 64e6 / std::max(block_bytes, 1.0)));
-  guarded(path_, file_->failed, [&] {
+
+  // The datasets filled from the rows, in the order the setup below creates them: /time, then
+  // per channel its group's copy of /time (before the group's first channel) and the channel.
+  auto checkFree = [&](const std::string& path) {
+    if (layout.find(path) >= 0)
+      throw std::logic_error(path + ": a channel has the name of a coordinate variable the writer adds");
+  };
+  {
+    const File::Output time_output{layout.offset(time_channel), 1, 1, Storage::Float64, 0};
+    f.outputs.push_back(time_output);
+    std::set<std::string> timed{"/"};
+    for (std::size_t c : chosen) {
+      if (static_cast<int>(c) == time_channel) continue;
+      const ChannelSpec& spec = channels[c];
+      const std::string group = parentOf(spec.path);
+      if (timed.insert(group).second) {
+        checkFree(group + "/time");
+        f.outputs.push_back(time_output);
+      }
+      const bool table = !spec.dimension.empty();
+      if (table) {
+        checkFree((group == "/" ? "" : group) + "/" + spec.dimension);
+        if (!layout.coordinate(spec.dimension)) throw std::logic_error(spec.path + ": no coordinate " + spec.dimension);
+      }
+      f.outputs.push_back({layout.offset(c), spec.columns, table ? 2 : 1, storageOf(spec.type, settings_.precision), 0});
+    }
+  }
+  for (File::Output& out : f.outputs) {
+    std::size_t s = 0;
+    while (s < f.sources.size() && !(f.sources[s].offset == out.offset && f.sources[s].columns == out.columns &&
+                                     f.sources[s].storage == out.storage))
+      ++s;
+    if (s == f.sources.size()) f.sources.push_back({out.offset, out.columns, out.storage});
+    out.source = static_cast<int>(s);
+  }
+
+  // The file's datasets, attributes and dimension scales: the background thread's first work,
+  // done while the run computes its first rows (HDF5 lock held; failures end as OutputError).
+  const OutputSettings settings = settings_;
+  f.metadata.push_back([&f, settings, chosen, time_channel] {
+    const ChannelLayout& layout = f.layout;
+    const std::vector<ChannelSpec>& channels = layout.channels();
     // An extendible (time) or (time × columns) dataset, chunked a block at a time.
     auto createSeries = [&](const std::string& path, Storage storage, int columns, bool table) {
       const int rank = table ? 2 : 1;
@@ -543,20 +610,15 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
       H5::DSetCreatPropList properties;
       properties.setChunk(rank, chunk);
       properties.setFillTime(H5D_FILL_TIME_NEVER);  // every chunk is written whole: no fill pass
-      if (settings_.compression) {
+      if (settings.compression) {
         properties.setShuffle();
-        properties.setDeflate(settings_.deflate_level);
+        properties.setDeflate(settings.deflate_level);
       }
       H5::DSetAccPropList access;
       access.setChunkCache(0, 0, 1.0);  // whole chunks go straight to the file, not via a cache copy
       H5::DataSet dataset = f.h5->createDataSet(path, nativeType(storage), space, properties, access);
       f.datasets.push_back(dataset);
-      f.outputs.push_back({layout.offset(time_channel), columns, rank, storage, 0});
       return dataset;
-    };
-    auto checkFree = [&](const std::string& path) {
-      if (layout.find(path) >= 0)
-        throw std::logic_error(path + ": a channel has the name of a coordinate variable the writer adds");
     };
     auto timeScale = [&](const std::string& path) {
       H5::DataSet time = createSeries(path, Storage::Float64, 1, false);
@@ -568,6 +630,8 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
       if (H5DSset_scale(time.getId(), "time") < 0) throw H5::Exception("H5DSset_scale", "cannot make " + path + " a dimension scale");
       return time;
     };
+    // Every dataset's scales, attached in this order, written once at the end.
+    DimensionScaleLinks links;
     // Root /time, then per group its time copy and coordinates, made on the group's first dataset.
     std::map<std::string, H5::DataSet> group_time;
     std::map<std::string, H5::DataSet> group_coordinate;  // "<group>/<dimension>"
@@ -576,7 +640,6 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
       const std::string path = (group == "/" ? "" : group) + "/" + dimension;
       auto found = group_coordinate.find(path);
       if (found != group_coordinate.end()) return found->second;
-      checkFree(path);
       const Coordinate& c = *layout.coordinate(dimension);
       const hsize_t size[1] = {static_cast<hsize_t>(c.size())};
       H5::DataSpace space(1, size);
@@ -606,14 +669,10 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
       const ChannelSpec& spec = channels[c];
       const std::string group = parentOf(spec.path);
       f.openGroup(group);
-      if (!group_time.count(group)) {
-        checkFree(group + "/time");
-        group_time[group] = timeScale(group + "/time");
-      }
-      const Storage storage = storageOf(spec.type, settings_.precision);
+      if (!group_time.count(group)) group_time[group] = timeScale(group + "/time");
+      const Storage storage = storageOf(spec.type, settings.precision);
       const bool table = !spec.dimension.empty();
       H5::DataSet dataset = createSeries(spec.path, storage, spec.columns, table);
-      f.outputs.back().offset = layout.offset(c);
       writeStringAttribute(dataset, "units", spec.unit);
       writeStringAttribute(dataset, "long_name", spec.description);
       writeStringAttribute(dataset, "description", spec.description);
@@ -628,22 +687,13 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
         attribute.write(H5::PredType::NATIVE_DOUBLE, values.data());
         writeStringAttribute(dataset, "flag_meanings", meanings);
       }
-      if (H5DSattach_scale(dataset.getId(), group_time[group].getId(), 0) < 0)
-        throw H5::Exception("H5DSattach_scale", "cannot attach time to " + spec.path);
-      if (table && H5DSattach_scale(dataset.getId(), coordinateScale(group, spec.dimension).getId(), 1) < 0)
-        throw H5::Exception("H5DSattach_scale", "cannot attach " + spec.dimension + " to " + spec.path);
+      links.attach(dataset.getId(), table ? 2 : 1, 0, group_time[group].getId());
+      if (table) links.attach(dataset.getId(), 2, 1, coordinateScale(group, spec.dimension).getId());
     }
+    links.write();
     for (auto& entry : group_time) f.scales.push_back(entry.second);
+    if (f.datasets.size() != f.outputs.size()) throw H5::Exception("begin", "the datasets do not match the rows' layout");
   });
-  library.unlock();
-  for (File::Output& out : f.outputs) {
-    std::size_t s = 0;
-    while (s < f.sources.size() && !(f.sources[s].offset == out.offset && f.sources[s].columns == out.columns &&
-                                     f.sources[s].storage == out.storage))
-      ++s;
-    if (s == f.sources.size()) f.sources.push_back({out.offset, out.columns, out.storage});
-    out.source = static_cast<int>(s);
-  }
   f.filling = f.newBlock();
   f.thread = std::thread([&f] { f.runWriter(); });
 }
@@ -663,20 +713,18 @@ void Hdf5ResultWriter::appendRow(const double* row) {
 }
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name, const std::string& value) {
-  file_->checkError();
-  std::lock_guard<std::mutex> library(hdf5Library());
-  guarded(path_, file_->failed, [&] {
-    H5::Group g = file_->openGroup(group);
+  File& f = *file_;
+  f.queueMetadata([&f, group, name, value] {
+    H5::Group g = f.openGroup(group);
     writeStringAttribute(g, name, value);
   });
 }
 
 void Hdf5ResultWriter::setAttribute(const std::string& group, const std::string& name,
                                     const std::vector<double>& value, const std::string& unit) {
-  file_->checkError();
-  std::lock_guard<std::mutex> library(hdf5Library());
-  guarded(path_, file_->failed, [&] {
-    H5::Group g = file_->openGroup(group);
+  File& f = *file_;
+  f.queueMetadata([&f, group, name, value, unit] {
+    H5::Group g = f.openGroup(group);
     const hsize_t dims[1] = {value.size()};
     H5::DataSpace space = value.size() == 1 ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(1, dims);
     H5::Attribute attribute = g.createAttribute(name, H5::PredType::NATIVE_DOUBLE, space);

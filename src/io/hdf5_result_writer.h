@@ -9,7 +9,8 @@
 // decimated here: a sink before this one sees every row), the groups, compression and the
 // float precision. Rows are buffered a block at a time (a block is one chunk of every dataset:
 // at most `rows_per_block` rows, the run's rows split evenly when expectRows() told their
-// number); a background thread shuffles and deflates the blocks' chunks (io/chunk_encoder.h,
+// number); a background thread creates the datasets and attributes (HDF5's metadata, the
+// run's fixed cost) while the run goes on, then shuffles and deflates the blocks' chunks (io/chunk_encoder.h,
 // outside the HDF5 library) and writes them whole (H5Dwrite_chunk), so the run, the
 // compression and the file I/O overlap; at commit the run's thread encodes too. The file is written to a temporary file of its own, "<path>.XXXXXX.partial"
 // (io/output_target.h), renamed over <path> only by commit(); a writer destroyed without
@@ -42,14 +43,18 @@ class Hdf5ResultWriter : public ResultSink {
   void setOutputSettings(const OutputSettings& settings) { settings_ = settings; }
   const OutputSettings& outputSettings() const { return settings_; }
 
-  /// Creates the datasets. An output.groups entry the layout has no channels for is a
-  /// ConfigError listing the groups it has.
+  /// Checks the layout and the output settings and queues the creation of the datasets, their
+  /// attributes and dimension scales for the background thread, which does it while the run
+  /// computes its first rows (they are buffered meanwhile). An output.groups entry the layout
+  /// has no channels for is a ConfigError listing the groups it has.
   /// With the run's row count known, the blocks (and chunks) split the sampled rows evenly
   /// into as few blocks of at most `rows_per_block` rows as hold them, so the last chunk is
   /// not mostly padding.
   void expectRows(long long rows) override { expected_rows_ = rows; }
   void begin(const ChannelLayout& layout) override;
   void appendRow(const double* row) override;
+  /// Attributes are queued like the datasets and written in the order set; a failure is an
+  /// OutputError from a later call (at the latest commit()).
   void setAttribute(const std::string& group, const std::string& name, const std::string& value) override;
   void setAttribute(const std::string& group, const std::string& name, const std::vector<double>& value,
                     const std::string& unit) override;
