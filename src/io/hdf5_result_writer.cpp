@@ -54,13 +54,20 @@ std::mutex& hdf5Library() {
 
 /// A text attribute as a fixed-length UTF-8 string (netCDF reads it as a text attribute,
 /// NC_CHAR; a variable-length one would be a string array). An empty text is one NUL byte.
+/// (HDF5's C API: the same type and attribute as the C++ wrappers make, at a third of the calls.)
 void writeStringAttribute(H5::H5Object& object, const std::string& name, const std::string& value) {
-  H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
-  type.setCset(H5T_CSET_UTF8);
-  type.setStrpad(H5T_STR_NULLTERM);
-  H5::Attribute attribute = object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  const hid_t space = H5Screate(H5S_SCALAR);
   const std::string stored = value.empty() ? std::string(1, '\0') : value;
-  attribute.write(type, stored.data());
+  hid_t attribute = -1;
+  const bool written = type >= 0 && space >= 0 && H5Tset_size(type, stored.size()) >= 0 &&
+                       H5Tset_cset(type, H5T_CSET_UTF8) >= 0 && H5Tset_strpad(type, H5T_STR_NULLTERM) >= 0 &&
+                       (attribute = H5Acreate2(object.getId(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT)) >= 0 &&
+                       H5Awrite(attribute, type, stored.data()) >= 0;
+  if (attribute >= 0) H5Aclose(attribute);
+  if (space >= 0) H5Sclose(space);
+  if (type >= 0) H5Tclose(type);
+  if (!written) throw H5::Exception("writeStringAttribute", "cannot write the attribute " + name);
 }
 
 /// How a channel's values are stored.
@@ -600,22 +607,23 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   f.metadata.push_back([&f, settings, chosen, time_channel] {
     const ChannelLayout& layout = f.layout;
     const std::vector<ChannelSpec>& channels = layout.channels();
-    // An extendible (time) or (time × columns) dataset, chunked a block at a time.
+    // An extendible (time) or (time × columns) dataset, chunked a block at a time. The property
+    // lists are made once; only the chunk shape changes between datasets.
+    H5::DSetCreatPropList properties;
+    properties.setFillTime(H5D_FILL_TIME_NEVER);  // every chunk is written whole: no fill pass
+    if (settings.compression) {
+      properties.setShuffle();
+      properties.setDeflate(settings.deflate_level);
+    }
+    H5::DSetAccPropList access;
+    access.setChunkCache(0, 0, 1.0);  // whole chunks go straight to the file, not via a cache copy
     auto createSeries = [&](const std::string& path, Storage storage, int columns, bool table) {
       const int rank = table ? 2 : 1;
       const hsize_t dims[2] = {0, static_cast<hsize_t>(columns)};
       const hsize_t max_dims[2] = {H5S_UNLIMITED, static_cast<hsize_t>(columns)};
       const hsize_t chunk[2] = {f.block_rows, static_cast<hsize_t>(columns)};
       H5::DataSpace space(rank, dims, max_dims);
-      H5::DSetCreatPropList properties;
       properties.setChunk(rank, chunk);
-      properties.setFillTime(H5D_FILL_TIME_NEVER);  // every chunk is written whole: no fill pass
-      if (settings.compression) {
-        properties.setShuffle();
-        properties.setDeflate(settings.deflate_level);
-      }
-      H5::DSetAccPropList access;
-      access.setChunkCache(0, 0, 1.0);  // whole chunks go straight to the file, not via a cache copy
       H5::DataSet dataset = f.h5->createDataSet(path, nativeType(storage), space, properties, access);
       f.datasets.push_back(dataset);
       return dataset;
