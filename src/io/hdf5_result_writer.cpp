@@ -226,6 +226,16 @@ struct Hdf5ResultWriter::File {
   };
   Scratch background_scratch, caller_scratch;
 
+  /// Per source, the last chunk encoded: its stored bytes before encoding and its encoded
+  /// bytes. A chunk equal to the last one (a signal held constant over whole blocks, e.g. the
+  /// speed at the speed limit, a flag, a static load) is not encoded again: the encoding is
+  /// deterministic, so the file holds the same bytes.
+  struct LastChunk {
+    std::vector<unsigned char> raw, encoded;
+  };
+  std::vector<LastChunk> last_chunks;  // per source
+  std::mutex last_chunks_mutex;
+
   // Background encoder and writer.
   std::thread thread;
   std::mutex mutex;                 // guards queue, spare, the blocks' counters, writing_file, stop, error
@@ -289,8 +299,19 @@ struct Hdf5ResultWriter::File {
       case Storage::Int32: convert(std::int32_t(0)); break;
     }
     if (!compress) return;
+    LastChunk& last = last_chunks[s];
+    {
+      std::lock_guard<std::mutex> lock(last_chunks_mutex);
+      if (last.raw == scratch.raw) {
+        block.chunks[s] = last.encoded;
+        return;
+      }
+    }
     if (!scratch.encoder) scratch.encoder = std::make_unique<ChunkEncoder>(deflate_level);
     scratch.encoder->encode(out, bytes, element, block.chunks[s]);
+    std::lock_guard<std::mutex> lock(last_chunks_mutex);
+    last.raw.swap(scratch.raw);  // the scratch buffer is refilled before its next use
+    last.encoded = block.chunks[s];
   }
 
   /// Appends the chunks of `block` to every dataset (HDF5 lock held by the caller).
@@ -702,6 +723,7 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
     for (auto& entry : group_time) f.scales.push_back(entry.second);
     if (f.datasets.size() != f.outputs.size()) throw H5::Exception("begin", "the datasets do not match the rows' layout");
   });
+  f.last_chunks.resize(f.sources.size());
   f.filling = f.newBlock();
   f.thread = std::thread([&f] { f.runWriter(); });
 }
