@@ -84,8 +84,14 @@ const AdhesionOptimum& AdhesionOptimumCache::get(double normal_load_N, double sp
   if (speed_m_s == last_speed_ && normal_load_N == last_load_ && condition == condition_key_) return value_;
   last_speed_ = speed_m_s;
   last_load_ = normal_load_N;
-  const long long speed_key = std::llround(std::fabs(speed_m_s) / speed_resolution_);
-  const long long load_key = std::llround(normal_load_N / load_resolution_);
+  // For q ≥ 0, llround(q) is k exactly when k − 0.5 ≤ q < k + 0.5 (ties away from zero): a quotient in
+  // the last key's interval keeps it without the library call (k ± 0.5 are exact doubles).
+  auto keyOf = [](double q, long long last) {
+    const double k = static_cast<double>(last);
+    return last >= 0 && q >= 0.0 && q >= k - 0.5 && q < k + 0.5 ? last : std::llround(q);
+  };
+  const long long speed_key = keyOf(std::fabs(speed_m_s) / speed_resolution_, speed_key_);
+  const long long load_key = keyOf(normal_load_N / load_resolution_, load_key_);
   if (speed_key != speed_key_ || load_key != load_key_ || condition != condition_key_) {
     speed_key_ = speed_key;
     load_key_ = load_key;
