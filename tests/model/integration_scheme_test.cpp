@@ -13,55 +13,25 @@
 #include "core/errors.h"
 #include "io/scenario_loader.h"
 #include "support/scenario_runs.h"
+#include "support/scheme_error.h"
 
 namespace locosim {
 namespace {
 
 using test::kConfigs;
+using test::relativeRms;
 using test::runInMemory;
-
-/// Case 1 on the full model for its first 3 s (notch 0 → 8 on dry rail, creep controlled) with
-/// the given scheme and step; the control period stays 1 ms, rows at 1 ms.
-MemoryResults case1(const std::string& integrator, double step_s) {
-  Scenario sc = loadScenario(kConfigs + "case1_locomotive.yaml",
-                             {{"simulation.integrator", integrator},
-                              {"simulation.step_s", std::to_string(step_s)},
-                              {"simulation.control_period_s", "0.001"},
-                              {"simulation.duration_s", "3.0"},
-                              {"output.sample_period_s", "0.001"}});
-  return runInMemory(sc);
-}
-
-/// RMS over rows and axles of the creep-force difference, relative to the reference's mean |F|.
-double relativeRms(const MemoryResults& run, const MemoryResults& reference, const std::string& path) {
-  // Memory results hold every step: compare at the run's instants, every 1 ms.
-  const std::vector<double>& t = run.series("/time");
-  const std::vector<double>& t_ref = reference.series("/time");
-  const double h = t[1] - t[0], h_ref = t_ref[1] - t_ref[0];
-  const long long every = std::llround(1e-3 / h), every_ref = std::llround(1e-3 / h_ref);
-  double sum = 0.0, scale = 0.0;
-  long long n = 0;
-  for (int a = 0; a < 6; ++a) {
-    const std::vector<double>& x = run.series(path, a);
-    const std::vector<double>& y = reference.series(path, a);
-    for (std::size_t i = 0, j = 0; i < x.size() && j < y.size(); i += every, j += every_ref, ++n) {
-      EXPECT_NEAR(t[i], t_ref[j], 1e-9);
-      sum += (x[i] - y[j]) * (x[i] - y[j]);
-      scale += std::fabs(y[j]);
-    }
-  }
-  return std::sqrt(sum / n) / (scale / n);
-}
+using test::schemeCase1;
 
 TEST(IntegrationScheme, ErrorFallsWithTheStepAtEachSchemesOrder) {
-  const MemoryResults reference = case1("heun", 0.125e-3);
+  const MemoryResults reference = schemeCase1("heun", 0.125e-3);
   struct Expectation {
     const char* scheme;
     double order;
   };
   for (const Expectation& e : {Expectation{"heun", 2.0}, Expectation{"semi_implicit_euler", 1.0}}) {
-    const double coarse = relativeRms(case1(e.scheme, 1e-3), reference, "/axles/creep_force");
-    const double fine = relativeRms(case1(e.scheme, 0.5e-3), reference, "/axles/creep_force");
+    const double coarse = relativeRms(schemeCase1(e.scheme, 1e-3), reference, "/axles/creep_force");
+    const double fine = relativeRms(schemeCase1(e.scheme, 0.5e-3), reference, "/axles/creep_force");
     // The reference itself carries the scheme's error at h/8 (Heun) — the ratio of e(h) to
     // e(h/2) is then 2^p·(1 − 8^−p… ) to first order; allow ±30 % on 2^p.
     const double ratio = coarse / fine;
@@ -74,16 +44,16 @@ TEST(IntegrationScheme, ErrorFallsWithTheStepAtEachSchemesOrder) {
 }
 
 TEST(IntegrationScheme, SimbodyIntegratorsStayWithinTheAccuracyBar) {
-  const MemoryResults reference = case1("heun", 0.125e-3);
+  const MemoryResults reference = schemeCase1("heun", 0.125e-3);
   for (const char* scheme : {"rk_merson", "semi_explicit_euler2"}) {
-    const double error = relativeRms(case1(scheme, 1e-3), reference, "/axles/creep_force");
+    const double error = relativeRms(schemeCase1(scheme, 1e-3), reference, "/axles/creep_force");
     std::printf("[%s] creep-force RMS error at 1 ms: %.3e\n", scheme, error);
     EXPECT_LT(error, 5e-3) << scheme;
   }
 }
 
 TEST(IntegrationScheme, EverySchemeKeepsTheStaticWheelLoadsEqualToTheWeight) {
-  for (const char* scheme : {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2"}) {
+  for (const char* scheme : {"heun", "semi_implicit_euler", "rk_merson", "semi_explicit_euler2", "multirate"}) {
     Scenario sc = loadScenario(kConfigs + "weight_transfer.yaml",
                                {{"simulation.integrator", scheme}, {"simulation.duration_s", "1.0"}});
     const MemoryResults r = runInMemory(sc);

@@ -14,12 +14,15 @@
 #include "model/locomotive_mechanics.h"
 #include "model/multirate_wheelsets.h"
 #include "support/scenario_runs.h"
+#include "support/scheme_error.h"
 
 namespace locosim {
 namespace {
 
 using test::kConfigs;
+using test::relativeRms;
 using test::runInMemory;
+using test::schemeCase1;
 
 // At a state away from equilibrium — each wheelset raised or lowered, spinning faster than it
 // rolls, a bogie pitched, a motor torque on every axle — the scheme's own evaluation of each
@@ -57,44 +60,13 @@ TEST(MultirateScheme, WheelsetEvaluationMatchesSimbodysRealisation) {
   }
 }
 
-/// Case 1 on the full model for its first 3 s with the given scheme, step and (multirate) body
-/// step; the control period stays 1 ms, rows at 1 ms.
-MemoryResults case1(const std::string& integrator, double step_s, double body_step_s = 0.0) {
-  std::vector<ConfigOverride> overrides = {{"simulation.integrator", integrator},
-                                           {"simulation.step_s", std::to_string(step_s)},
-                                           {"simulation.control_period_s", "0.001"},
-                                           {"simulation.duration_s", "3.0"},
-                                           {"output.sample_period_s", "0.001"}};
-  if (body_step_s > 0.0) overrides.push_back({"simulation.body_step_s", std::to_string(body_step_s)});
-  return runInMemory(loadScenario(kConfigs + "case1_locomotive.yaml", overrides));
-}
-
-/// RMS over the rows at every 1 ms and the six axles of the difference in `path`, relative to
-/// the reference's mean magnitude.
-double relativeRms(const MemoryResults& run, const MemoryResults& reference, const std::string& path) {
-  const std::vector<double>& t = run.series("/time");
-  const std::vector<double>& t_ref = reference.series("/time");
-  const long long every = std::llround(1e-3 / (t[1] - t[0])), every_ref = std::llround(1e-3 / (t_ref[1] - t_ref[0]));
-  double sum = 0.0, scale = 0.0;
-  long long n = 0;
-  for (int a = 0; a < 6; ++a) {
-    const std::vector<double> x = run.series(path, a), y = reference.series(path, a);
-    for (std::size_t i = 0, j = 0; i < x.size() && j < y.size(); i += every, j += every_ref, ++n) {
-      EXPECT_NEAR(t[i], t_ref[j], 1e-9);
-      sum += (x[i] - y[j]) * (x[i] - y[j]);
-      scale += std::fabs(y[j]);
-    }
-  }
-  return std::sqrt(sum / n) / (scale / n);
-}
-
 // Velocity Verlet for the bodies and Heun for the wheelsets are both second order: halving the
 // step and the body step together divides the error by about 4.
 TEST(MultirateScheme, ErrorFallsAtSecondOrderAndMeetsTheAccuracyBar) {
-  const MemoryResults reference = case1("heun", 0.125e-3);
+  const MemoryResults reference = schemeCase1("heun", 0.125e-3);
   for (const char* path : {"/axles/creep_force", "/axles/normal_load"}) {
-    const double coarse = relativeRms(case1("multirate", 1e-3, 5e-3), reference, path);
-    const double fine = relativeRms(case1("multirate", 0.5e-3, 2.5e-3), reference, path);
+    const double coarse = relativeRms(schemeCase1("multirate", 1e-3, 5e-3), reference, path);
+    const double fine = relativeRms(schemeCase1("multirate", 0.5e-3, 2.5e-3), reference, path);
     const double ratio = coarse / fine;
     std::printf("[multirate %s] RMS error %.3e at 1 ms / 5 ms, %.3e at 0.5 / 2.5 ms, ratio %.2f (order %.2f)\n", path,
                 coarse, fine, ratio, std::log2(ratio));
@@ -128,16 +100,6 @@ TEST(MultirateScheme, KeptRowsDoNotChangeTheMotion) {
     }
   }
   EXPECT_GT(compared, 1000);
-}
-
-TEST(MultirateScheme, KeepsTheStaticWheelLoadsEqualToTheWeight) {
-  const Scenario sc = loadScenario(kConfigs + "weight_transfer.yaml",
-                                   {{"simulation.integrator", "multirate"}, {"simulation.duration_s", "1.0"}});
-  const MemoryResults r = runInMemory(sc);
-  const std::size_t last = r.series("/time").size() - 1;
-  double total = 0.0;
-  for (int w = 0; w < 12; ++w) total += r.series("/wheels/normal_load", w)[last];
-  EXPECT_NEAR(total / (sc.locomotive->totalMass_kg() * 9.81), 1.0, 1e-3);
 }
 
 std::string loaderMessage(const std::string& config, const std::vector<ConfigOverride>& overrides) {
