@@ -587,8 +587,11 @@ void Hdf5ResultWriter::begin(const ChannelLayout& layout) {
   f.layout = layout;
   f.block_rows = static_cast<hsize_t>(rows_per_block_);
   if (expected_rows_ > 0) {
+    // At least 8 blocks of at least 256 rows where the run has the rows: the background thread
+    // encodes each block while the run fills the next, so only the last one is left at commit.
     const long long sampled = (expected_rows_ - 1) / every + 1;
-    const long long blocks = (sampled + rows_per_block_ - 1) / rows_per_block_;
+    const long long blocks = std::max((sampled + rows_per_block_ - 1) / rows_per_block_,
+                                      std::min<long long>(8, (sampled + 255) / 256));
     f.block_rows = static_cast<hsize_t>((sampled + blocks - 1) / blocks);
   }
   f.compress = settings_.compression;

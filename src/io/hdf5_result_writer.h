@@ -9,7 +9,7 @@
 // decimated here: a sink before this one sees every row), the groups, compression and the
 // float precision. Rows are buffered a block at a time (a block is one chunk of every dataset:
 // at most `rows_per_block` rows, the run's rows split evenly when expectRows() told their
-// number); a background thread creates the datasets and attributes (HDF5's metadata, the
+// number, into at least 8 blocks of at least 256 rows where there are the rows); a background thread creates the datasets and attributes (HDF5's metadata, the
 // run's fixed cost) while the run goes on, then shuffles and deflates the blocks' chunks (io/chunk_encoder.h,
 // outside the HDF5 library) and writes them whole (H5Dwrite_chunk), so the run, the
 // compression and the file I/O overlap; at commit the run's thread encodes too. The file is written to a temporary file of its own, "<path>.XXXXXX.partial"
