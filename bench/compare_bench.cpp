@@ -20,6 +20,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,14 +44,22 @@ const CompareVariant kVariants[] = {{"locomotive", "ac_torque_source"},
                                     {"axle", "ac_torque_source"},
                                     {"axle", "ac_induction"}};
 
-std::vector<locosim::Scenario> variantScenarios() {
+/// The variants of Case 1 with its own rows (1 kHz), or with `default_output` at the default
+/// output settings (100 Hz rows: the config's output.sample_period_s line taken out).
+std::vector<locosim::Scenario> variantScenarios(bool default_output) {
   const std::string path = std::string(LOCOSIM_SOURCE_DIR) + "/configs/case1_locomotive.yaml";
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
+  std::string config = text.str();
+  if (default_output) {
+    const std::size_t key = config.find("  sample_period_s:");
+    if (key == std::string::npos) throw std::runtime_error(path + ": no output.sample_period_s line to take out");
+    config.erase(key, config.find('\n', key) - key + 1);
+  }
   std::vector<locosim::Scenario> scenarios;
   for (const CompareVariant& v : kVariants) {
-    scenarios.push_back(locosim::loadVariantScenario(text.str(), path, v.configuration, v.drive));
+    scenarios.push_back(locosim::loadVariantScenario(config, path, v.configuration, v.drive));
     scenarios.back().name += std::string("_") + v.configuration + "_" + v.drive;
   }
   return scenarios;
@@ -81,8 +90,8 @@ double runQueueWaitSeconds() {
 /// cores of their own (serially the background writer has the other core; two at a time each
 /// run encodes on its own thread until a core is spare). A shared machine stretches `wall_s`;
 /// it hardly changes these two.
-void runVariants(benchmark::State& state, std::size_t jobs, bool background_writers) {
-  const std::vector<locosim::Scenario> scenarios = variantScenarios();
+void runVariants(benchmark::State& state, std::size_t jobs, bool background_writers, bool default_output = false) {
+  const std::vector<locosim::Scenario> scenarios = variantScenarios(default_output);
   std::vector<double> costs;
   for (const locosim::Scenario& s : scenarios) costs.push_back(locosim::estimatedRunCost_s(s));
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
@@ -138,6 +147,22 @@ void BM_CompareCase1Locomotive_FourVariants_TwoJobsBackgroundWriters(benchmark::
   runVariants(state, 2, true);
 }
 BENCHMARK(BM_CompareCase1Locomotive_FourVariants_TwoJobsBackgroundWriters)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+// The same four variants at the default output settings (100 Hz rows), serially and two at a time.
+void BM_CompareCase1Locomotive_FourVariantsDefaultOutput_Serial(benchmark::State& state) {
+  runVariants(state, 1, false, true);
+}
+BENCHMARK(BM_CompareCase1Locomotive_FourVariantsDefaultOutput_Serial)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+void BM_CompareCase1Locomotive_FourVariantsDefaultOutput_TwoJobs(benchmark::State& state) {
+  runVariants(state, 2, false, true);
+}
+BENCHMARK(BM_CompareCase1Locomotive_FourVariantsDefaultOutput_TwoJobs)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();
