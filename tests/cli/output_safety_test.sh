@@ -130,7 +130,7 @@ for sig in INT:130 TERM:143 HUP:129; do
   [ -e sig.h5 ] && fail "run, SIG${sig%:*}: a result file was written"
   no_partial . "run, SIG${sig%:*}"
 done
-sed -e 's/  duration_s: 120.0 /  duration_s: 60.0 /' configs/acceleration_comparison.yaml >configs/cmp_long.yaml
+sed -e 's/  duration_s: 120.0 /  duration_s: 60.0 /' -e 's/^simulation:.*/&\n  integrator: heun            # slower than the default: still running at the signal/' configs/acceleration_comparison.yaml >configs/cmp_long.yaml
 "$locosim" compare configs/cmp_long.yaml --variants bogie:ac_torque_source,axle:ac_torque_source -o cmp_sig --no-plot >out 2>&1 &
 pid=$!; sleep 2; kill -TERM $pid; wait $pid; expect_code 143 $? "compare, SIGTERM"
 expect_in "comparison interrupted (SIGTERM)" out "compare, SIGTERM"
