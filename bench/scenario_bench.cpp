@@ -23,6 +23,12 @@ void runWithHdf5(benchmark::State& state, const char* config, double duration_s 
 void BM_Case1ConstantSpeed_Hdf5(benchmark::State& state) { runWithHdf5(state, "case1_constant_speed.yaml"); }
 BENCHMARK(BM_Case1ConstantSpeed_Hdf5)->Unit(benchmark::kMillisecond);
 
+// Case 1 at the default output settings (100 Hz rows) instead of its config's every step.
+void BM_Case1ConstantSpeed_Hdf5DefaultOutput(benchmark::State& state) {
+  runScenarioBenchmark(state, "case1_constant_speed.yaml", {{"output.sample_period_s", "0.01"}}, true);
+}
+BENCHMARK(BM_Case1ConstantSpeed_Hdf5DefaultOutput)->Unit(benchmark::kMillisecond);
+
 void BM_Case2Acceleration_Hdf5(benchmark::State& state) { runWithHdf5(state, "case2_acceleration.yaml"); }
 BENCHMARK(BM_Case2Acceleration_Hdf5)->Unit(benchmark::kMillisecond);
 
