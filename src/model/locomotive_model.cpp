@@ -372,7 +372,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   };
 
   // The multirate scheme (model/multirate_wheelsets.h): the whole system is realised at the
-  // start of each body step and for each row the sink keeps; the wheelsets in between.
+  // end of each body step and for each kept row between; the wheelsets every step.
   MultirateWheelsets* const multirate =
       sim.integrator == IntegratorChoice::Multirate ? mechanics->multirateWheelsets() : nullptr;
   if (sim.integrator == IntegratorChoice::Multirate && !multirate)
@@ -380,6 +380,11 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
   const int body_every = multirate ? sim.body_every_steps : 1;
   const long long kept_every = std::max(1, sink.rowsKeptEvery());
   SimTK::Vector udot_body_end(n_u);
+
+  // The drive torque at the end of sub-step j of the step: a linear ramp from torque_start to torque_end.
+  auto substepEndTorque = [&](int j, std::array<double, kAxles>& T) {
+    for (int a = 0; a < kAxles; ++a) T[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
+  };
 
   for (long long n = 0; n <= steps; ++n) {
     const double t = n * h;
@@ -477,7 +482,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       const double hs = h / substeps;
       std::array<double, kAxles> Ta = torque_start, Tb{};
       for (int j = 0; j < substeps; ++j) {
-        for (int a = 0; a < kAxles; ++a) Tb[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
+        substepEndTorque(j, Tb);
         multirate->advanceWheelsets(t + j * hs, into * h + j * hs, hs, Ta, Tb, j == 0, q, u);
         Ta = Tb;
       }
@@ -495,7 +500,7 @@ RunStatistics LocomotiveModel::run(ResultSink& sink, const RunMonitor& monitor) 
       const double hs = h / substeps;
       std::array<double, kAxles> Ta = torque_start, Tb{};
       for (int j = 0; j < substeps; ++j) {
-        for (int a = 0; a < kAxles; ++a) Tb[a] = torque_start[a] + (torque_end[a] - torque_start[a]) * (j + 1) / substeps;
+        substepEndTorque(j, Tb);
         if (sim.integrator == IntegratorChoice::SemiImplicitEuler)
           semiImplicitEuler(t + j * hs, hs, Ta, j == 0);
         else
