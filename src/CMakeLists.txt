@@ -62,6 +62,11 @@ add_library(locosim_lib STATIC
   sensors/sensor_suite.cpp
   sensors/wheel_speed_sensor.cpp
   studies/adhesion_curve_study.cpp
+  studies/random_sampling.cpp
+  studies/sweep_definition.cpp
+  studies/sweep_directory.cpp
+  studies/sweep_plan.cpp
+  studies/sweep_table.cpp
   io/spatial_config.cpp
   io/track_config.cpp
   io/irregularity_config.cpp
@@ -117,6 +122,9 @@ add_executable(locosim
   cli/run_command.cpp
   cli/curve_command.cpp
   cli/compare_command.cpp
+  cli/result_file_run.cpp
+  cli/slurm_array.cpp
+  cli/sweep_command.cpp
   cli/study_command.cpp
   cli/summarize_command.cpp
   cli/track_command.cpp

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "cli/output_limits.h"
+#include "cli/result_file_run.h"
 #include "cli/stop_signals.h"
 #include "cli/plot_script.h"
 #include "control/traction_controller.h"
@@ -78,21 +79,11 @@ std::vector<Variant> parseVariants(const std::string& text) {
   std::stringstream list(text);
   std::string item;
   while (std::getline(list, item, ',')) {
-    const auto colon = item.find(':');
-    if (colon == std::string::npos)
-      throw ConfigError("--variants: '" + item + "' is not control:drive (e.g. bogie:ac_induction)");
+    const ControlVariant parsed = parseControlVariant(item, "--variants");
     Variant v;
-    v.configuration = item.substr(0, colon);
-    v.drive = item.substr(colon + 1);
-    if (v.configuration != "locomotive" && v.configuration != "bogie" && v.configuration != "axle")
-      throw ConfigError("--variants: '" + v.configuration + "' is not a control configuration; valid are: " +
-                        tractionControlNames());
-    try {
-      tractionDriveRefusal(v.drive, {}, 0);  // only asks whether the name is known
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError("--variants: " + std::string(e.what()));
-    }
-    v.label = v.configuration + "_" + v.drive;
+    v.configuration = parsed.configuration;
+    v.drive = parsed.drive;
+    v.label = parsed.label();
     variants.push_back(std::move(v));
   }
   if (variants.size() < 2) throw ConfigError("--variants: give at least two variants, e.g. bogie:ac_induction,axle:ac_induction");
@@ -213,30 +204,10 @@ int compareCommand(const CompareOptions& options) {
   const std::atomic<bool>& stop = installStopSignals();
   const auto start = std::chrono::steady_clock::now();
   auto runVariant = [&](Variant& v, const std::atomic<bool>& spare_core) {
-    const auto begin = std::chrono::steady_clock::now();
-    try {
-      if (stopRequested()) throw RunCancelled("not started");
-      Hdf5ResultWriter writer(v.output);
-      writer.setOutputSettings(v.scenario.output);
-      writer.setBackgroundEncoding(&spare_core);
-      limitResultSize(writer, v.scenario, options.max_output_gb);
-      RunMonitor monitor;
-      monitor.cancel = &stop;
-      runScenario(v.scenario, writer, monitor);  // also stores the comparison figures in /summary
-    } catch (const RunCancelled& e) {
-      v.error = e.what();
-      v.exit_code = stopExitCode();
-    } catch (const ConfigError& e) {
-      v.error = e.what();
-      v.exit_code = 2;
-    } catch (const OutputError& e) {
-      v.error = e.what();
-      v.exit_code = -1;  // reported as "locosim: error: writing …", exit 1
-    } catch (const std::exception& e) {
-      v.error = oneLine(e.what());
-      v.exit_code = 1;
-    }
-    v.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const ResultFileRun outcome = runIntoResultFile(v.scenario, v.output, options.max_output_gb, spare_core, stop);
+    v.error = outcome.error;
+    v.exit_code = outcome.exit_code;
+    v.wall_s = outcome.wall_s;
   };
   // A pool of `jobs` threads, each taking the next variant not yet started, the costliest first.
   std::vector<double> costs;
@@ -252,7 +223,7 @@ int compareCommand(const CompareOptions& options) {
   int exit_code = 0;
   for (const Variant& v : variants) {
     sum += v.wall_s;
-    if (v.exit_code == -1) {
+    if (v.exit_code == ResultFileRun::kWriteFailed) {
       std::cerr << "locosim: error: " << v.error << "\n";
       exit_code = std::max(exit_code, 1);
     } else if (v.exit_code == 2) {

@@ -1,5 +1,6 @@
 // locosim — the command-line entry point.
-// Owns: the `locosim` command and its subcommands (run, curve, compare, study, summarize, track, irregularity). Each subcommand lives in
+// Owns: the `locosim` command and its subcommands (run, curve, compare, study, sweep, summarize, track,
+// irregularity). Each subcommand lives in
 // its own file and sets the exit code. Anything a subcommand lets escape ends here as one line
 // `locosim: error: internal: …` and exit code 1, never as an abort.
 #include <CLI/CLI.hpp>
@@ -14,6 +15,7 @@
 #include "cli/run_command.h"
 #include "cli/study_command.h"
 #include "cli/summarize_command.h"
+#include "cli/sweep_command.h"
 #include "cli/track_command.h"
 #include "core/errors.h"
 #include "core/provenance.h"
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   locosim::addCurveCommand(app, exit_code);
   locosim::addCompareCommand(app, exit_code);
   locosim::addStudyCommand(app, exit_code);
+  locosim::addSweepCommand(app, exit_code);
   locosim::addSummarizeCommand(app, exit_code);
   locosim::addTrackCommand(app, exit_code);
   locosim::addIrregularityCommand(app, exit_code);

@@ -21,6 +21,7 @@ struct ConfigNode::Document {
   YAML::Node root;
   YAML::Node resolved;
   std::set<std::string> read;  // dotted paths of every key looked up
+  std::set<std::string> taken_whole;  // keys read as a whole value (yamlText): their contents are not checked
 };
 
 namespace {
@@ -179,24 +180,65 @@ ConfigNode ConfigNode::loadFile(const std::string& path, const std::vector<Confi
     } catch (const YAML::Exception& e) {
       throw ConfigError(what + ": the value is not valid YAML: " + e.msg);
     }
-    std::vector<std::string> parts;
+    // "a.b[2].c": names joined by '.', each optionally followed by [index] into a list.
+    struct Step {
+      std::string name;
+      std::vector<std::size_t> indices;
+    };
+    std::vector<Step> steps;
     for (std::size_t start = 0;;) {
       const std::size_t dot = o.key.find('.', start);
-      parts.push_back(o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      std::string part = o.key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      Step step;
+      const std::size_t bracket = part.find('[');
+      step.name = part.substr(0, bracket);
+      for (std::size_t at = bracket; at != std::string::npos;) {
+        const std::size_t close = part.find(']', at);
+        const std::string digits = close == std::string::npos ? "" : part.substr(at + 1, close - at - 1);
+        if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos ||
+            (close + 1 < part.size() && part[close + 1] != '['))
+          throw ConfigError(what + ": '" + part + "': expected a name followed by list indices such as [0], e.g. "
+                            "friction.schedule[1].from_m");
+        step.indices.push_back(static_cast<std::size_t>(std::stoul(digits)));
+        at = close + 1 < part.size() ? close + 1 : std::string::npos;
+      }
+      if (step.name.empty())
+        throw ConfigError(what + ": expected a key path of names joined by '.', e.g. simulation.step_s");
+      steps.push_back(std::move(step));
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
     YAML::Node node = root.document_->root;
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      if (parts[i].empty()) throw ConfigError(what + ": expected a key path of names joined by '.', e.g. simulation.step_s");
+    std::string walked;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const Step& step = steps[i];
       if (!node.IsMap())
-        throw ConfigError(what + ": '" + parts[i - 1] + "' is " + oneLine(node) +
-                          ", not a section of keys");
-      if (i + 1 == parts.size()) {
-        node[parts[i]] = value;
-      } else {
-        if (!node[parts[i]].IsDefined()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-        node.reset(node[parts[i]]);
+        throw ConfigError(what + ": '" + walked + "' is " + oneLine(node) + ", not a section of keys");
+      const bool last = i + 1 == steps.size();
+      if (last && step.indices.empty()) {
+        node[step.name] = value;
+        break;
+      }
+      if (!node[step.name].IsDefined()) {
+        if (!step.indices.empty())
+          throw ConfigError(what + ": '" + joinPath(walked, step.name) + "' is not in the config; an index needs an "
+                            "existing list");
+        node[step.name] = YAML::Node(YAML::NodeType::Map);
+      }
+      node.reset(node[step.name]);
+      walked = joinPath(walked, step.name);
+      for (std::size_t k = 0; k < step.indices.size(); ++k) {
+        const std::size_t index = step.indices[k];
+        if (!node.IsSequence() || index >= node.size())
+          throw ConfigError(what + ": '" + walked + "' is " + oneLine(node) + "; expected a list with an item [" +
+                            std::to_string(index) + "] (indices count from 0)");
+        walked += "[" + std::to_string(index) + "]";
+        if (last && k + 1 == step.indices.size()) {
+          node[index] = value;
+        } else {
+          YAML::Node item = node[index];
+          node.reset(item);
+        }
       }
     }
   }
@@ -426,6 +468,31 @@ std::string ConfigNode::choice(const std::string& key, const std::string& fallba
   return fallback;
 }
 
+std::string ConfigNode::yamlText(const std::string& key) const {
+  const YAML::Node found = value(key);
+  if (!found.IsDefined() || found.IsNull()) fail(key, "is empty; expected a value");
+  document_->taken_whole.insert(pathOf(key));
+  resolved_[key] = YAML::Clone(found);
+  if (found.IsScalar()) return found.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << found;
+  return out.c_str();
+}
+
+std::vector<std::string> ConfigNode::scalarList(const std::string& key) const {
+  const YAML::Node found = value(key);
+  if (!found.IsSequence() || found.size() == 0) fail(key, "is not a non-empty list; expected [value, …]");
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (!found[i].IsScalar() || found[i].Scalar().empty())
+      throw ConfigError(markText(document_->file, found[i].Mark()) + ": " + pathOf(key) + "[" + std::to_string(i) +
+                        "] = " + oneLine(found[i]) + ": expected a single value (a number or a name)");
+    values.push_back(found[i].Scalar());
+  }
+  resolved_[key] = YAML::Clone(found);
+  return values;
+}
+
 ConfigNode ConfigNode::child(const std::string& key) const {
   const YAML::Node found = value(key);
   if (!found.IsMap()) fail(key, "is not a mapping; expected a section of 'key: value' lines");
@@ -557,7 +624,7 @@ void ConfigNode::rejectUnknownKeys() const {
                             "'; valid keys " + (path.empty() ? "at the top level" : "in '" + path + "'") +
                             " are: " + valid);
         }
-        walk(entry.second, key_path);
+        if (!document_->taken_whole.count(key_path)) walk(entry.second, key_path);
       }
     } else if (node.IsSequence()) {
       for (std::size_t i = 0; i < node.size(); ++i) walk(node[i], path + "[" + std::to_string(i) + "]");

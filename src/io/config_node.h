@@ -77,6 +77,11 @@ class ConfigNode {
   /// A required non-empty list of numbers / of texts.
   std::vector<double> numberList(const std::string& key, const NumberRule& rule) const;
   std::vector<std::string> textList(const std::string& key) const;
+  /// A required value of any kind (scalar, list or mapping) as YAML text in flow style, e.g.
+  /// `0.35`, `bogie`, `{mu_s: 0.4, A: 0.44}`: for values handed on to another config unread.
+  std::string yamlText(const std::string& key) const;
+  /// A required non-empty list of scalars (numbers or texts), each as YAML text.
+  std::vector<std::string> scalarList(const std::string& key) const;
   /// A required non-empty list of lists of `width` numbers each, e.g. [[1, 2], [3, 4]].
   std::vector<std::vector<double>> numberLists(const std::string& key, std::size_t width, const NumberRule& rule) const;
 
