@@ -2,6 +2,7 @@
 # acceptance tests, the command-line tests, the plot-script and result-reader tests, the netCDF layout test and the
 # fuzz-target replays.
 # Label `unit`: the GoogleTest tests and the replays (what the sanitizer build runs).
+# Label `cli`: the test of the private Slurm cluster (skipped where Slurm cannot start).
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)  # an independent inflate for the chunk encoder tests
 include(GoogleTest)
@@ -112,6 +113,11 @@ add_test(NAME scripts.sensor_error_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sensor_error_tool_test.sh $<TARGET_FILE:locosim_sensor_error>)
 add_test(NAME cli.output_safety
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+# A private one-node Slurm cluster (scripts/slurm_one_node.sh, docs/slurm.md); skipped (77)
+# where none can be started. One at a time: each runs its own daemons.
+add_test(NAME cli.slurm_cluster
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_cluster_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm LABELS cli TIMEOUT 120)
 
 # Replays of the fuzz targets' regression inputs and seeds (tests/fuzz, docs/testing.md).
 add_subdirectory(fuzz)
