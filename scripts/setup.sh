@@ -6,6 +6,7 @@
 #                           then build build-sanitize/ (LOCOSIM_SANITIZE=ON: ASan + UBSan, -O1)
 #                           and run the unit tests (ctest -L unit) under the sanitizers
 #                           (docs/testing.md). LOCOSIM_SKIP_SANITIZE=1 leaves that step out.
+#                           Also installs Slurm and MUNGE, for the test of a one-node cluster.
 # Run as root (or with sudo available). Only Debian packages are used; nothing is downloaded
 # at build time.
 set -euo pipefail
@@ -22,6 +23,13 @@ packages=(cmake ninja-build g++ pkg-config
           libgtest-dev libbenchmark-dev libssl-dev
           python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
           python3-scipy python3-xarray python3-h5netcdf python3-netcdf4 python3-pandas netcdf-bin hdf5-tools)
+# The tests also run a private one-node Slurm cluster (scripts/slurm_one_node.sh, docs/slurm.md).
+# Installing these starts no service where systemd is not running (invoke-rc.d blocks it); under
+# systemd only munge.service starts (Slurm's units wait for /etc/slurm/slurm.conf).
+test_packages=(slurm-wlm munge)
+if [ "$mode" = test ]; then
+  packages+=("${test_packages[@]}")
+fi
 source scripts/debian_packages.sh
 install_missing_packages "locosim" "${packages[@]}"
 
