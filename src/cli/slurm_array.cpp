@@ -129,25 +129,44 @@ bool slurmJobActive(const std::string& job_id, std::string& problem) {
 
 std::map<std::size_t, std::string> slurmTaskStates(const std::string& job_id, std::string& problem) {
   std::map<std::size_t, std::string> states;
-  const CommandResult result = runCommand({"sacct", "-n", "-P", "-X", "-j", job_id, "-o", "JobID,State,ExitCode"});
   problem.clear();
-  if (result.status != 0) {
-    problem = oneLine(trimmed(result.output));
-    return states;
+  // Accounting first (kept for as long as the cluster keeps it) ...
+  const CommandResult sacct = runCommand({"sacct", "-n", "-P", "-X", "-j", job_id, "-o", "JobID,State,ExitCode"});
+  if (sacct.status == 0) {
+    std::istringstream lines(sacct.output);
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream fields(line);
+      std::string id, state, exit_code;
+      std::getline(fields, id, '|');
+      std::getline(fields, state, '|');
+      std::getline(fields, exit_code, '|');
+      const auto underscore = id.find('_');
+      if (underscore == std::string::npos) continue;
+      const std::string index = id.substr(underscore + 1);
+      if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) continue;  // "[0-3]": pending
+      states[std::stoul(index)] = state + " exit " + exit_code;
+    }
+    if (!states.empty()) return states;
   }
-  std::istringstream lines(result.output);
-  for (std::string line; std::getline(lines, line);) {
-    std::istringstream fields(line);
-    std::string id, state, exit_code;
-    std::getline(fields, id, '|');
-    std::getline(fields, state, '|');
-    std::getline(fields, exit_code, '|');
-    const auto underscore = id.find('_');
-    if (underscore == std::string::npos) continue;
-    const std::string index = id.substr(underscore + 1);
-    if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) continue;  // "[0-3]": still pending
-    states[std::stoul(index)] = state + " " + exit_code;
+  // ... else the controller's own record, which it keeps for MinJobAge after the end.
+  const CommandResult scontrol = runCommand({"scontrol", "-o", "show", "job", job_id});
+  if (scontrol.status == 0) {
+    std::istringstream lines(scontrol.output);
+    for (std::string line; std::getline(lines, line);) {
+      std::istringstream words(line);
+      std::string index, state, exit_code;
+      for (std::string word; words >> word;) {
+        if (word.rfind("ArrayTaskId=", 0) == 0) index = word.substr(12);
+        if (word.rfind("JobState=", 0) == 0) state = word.substr(9);
+        if (word.rfind("ExitCode=", 0) == 0) exit_code = word.substr(9);
+      }
+      if (!index.empty() && index.find_first_not_of("0123456789") == std::string::npos)
+        states[std::stoul(index)] = state + " exit " + exit_code;
+    }
+    if (!states.empty()) return states;
   }
+  problem = "neither sacct (" + oneLine(trimmed(sacct.output)) + ") nor scontrol (" + oneLine(trimmed(scontrol.output)) +
+            ") knows the job's tasks";
   return states;
 }
 

@@ -3,7 +3,7 @@
 // (#SBATCH lines for the array, its throttle, one CPU per task and the task logs under
 // DIR/slurm/, then `locosim sweep --run-task`), the submission through `sbatch --parsable`
 // with the user's sbatch options passed through, and reading the job's progress back from
-// `squeue` (is any task left?) and `sacct` (how each task ended, where accounting is kept).
+// `squeue` (is any task left?) and `sacct` or `scontrol` (how each task ended).
 // Slurm does the scheduling; nothing here decides where or when a task runs.
 #pragma once
 
@@ -49,8 +49,9 @@ std::vector<std::string> taskPoints(const std::string& task_list, std::size_t ta
 /// knows has ended. `problem` receives squeue's message when it could not be asked.
 bool slurmJobActive(const std::string& job_id, std::string& problem);
 
-/// How each array task of `job_id` ended, task index → "STATE exit:signal" (sacct). Empty, with
-/// `problem` set, where sacct cannot answer (no accounting storage on the cluster).
+/// How each array task of `job_id` ended, task index → "STATE exit CODE:SIGNAL": from sacct, or
+/// where the cluster keeps no accounting from `scontrol show job` (while the controller still
+/// holds the job). Empty, with `problem` set, where neither answers.
 std::map<std::size_t, std::string> slurmTaskStates(const std::string& job_id, std::string& problem);
 
 }  // namespace locosim

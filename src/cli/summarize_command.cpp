@@ -1,4 +1,5 @@
-// locosim — `locosim summarize FILE.h5 … [-o OUT.csv] [--baseline FILE_OR_INDEX] [--markdown OUT.md]`.
+// locosim — `locosim summarize FILE.h5 … [-o OUT.csv] [--baseline FILE_OR_INDEX] [--markdown OUT.md]`,
+// and `locosim summarize SWEEP_DIR` (a sweep's one table, studies/sweep_table.h).
 // Owns: reading the result files (io/run_summary_table.h), choosing the baseline (a file given, by
 // its path, or its position 1…n among them), and writing the table: CSV to -o (default: standard
 // output), Markdown to --markdown, each through io/output_target.h (checked before anything is
@@ -17,6 +18,8 @@
 #include "core/errors.h"
 #include "io/output_target.h"
 #include "io/run_summary_table.h"
+#include "studies/sweep_directory.h"
+#include "studies/sweep_table.h"
 
 namespace locosim {
 namespace {
@@ -45,7 +48,49 @@ std::size_t baselineRow(const std::string& text, const std::vector<std::string>&
                     std::to_string(files.size()));
 }
 
+/// `locosim summarize DIR` for a sweep's directory: the sweep's one table (studies/sweep_table.h).
+int summarizeSweep(const SummarizeOptions& options) {
+  const SweepDirectory directory(options.files.front());
+  SweepTable table;
+  SweepPlan plan;
+  try {
+    if (options.files.size() != 1) throw ConfigError(options.files.front() + ": a sweep directory is summarized alone; give it without other files");
+    if (!options.baseline.empty()) throw ConfigError("--baseline: not for a sweep directory (its table has a row per point)");
+    plan = directory.readPlan();
+    std::vector<PointStatus> statuses;
+    for (const PlannedPoint& p : plan.points) statuses.push_back(directory.status(p));
+    table = buildSweepTable(plan, directory, statuses);
+    const std::vector<InputFile> inputs = {{"sweep plan", directory.planFile()}};
+    if (!options.output.empty()) checkOutputTarget(options.output, inputs, MissingDirectory::Refuse, "-o");
+    if (!options.markdown.empty()) checkOutputTarget(options.markdown, inputs, MissingDirectory::Refuse, "--markdown");
+  } catch (const ConfigError& e) {
+    std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
+    return 2;
+  }
+  const std::string csv = summaryCsv(table.table, table.header);
+  try {
+    std::unique_ptr<OutputFile> csv_file, md_file;
+    if (!options.output.empty()) {
+      csv_file = std::make_unique<OutputFile>(options.output);
+      csv_file->writeText(csv);
+    }
+    if (!options.markdown.empty()) {
+      md_file = std::make_unique<OutputFile>(options.markdown);
+      md_file->writeText(summaryMarkdown(table.table, "Sweep " + plan.name, table.header));
+    }
+    if (csv_file) csv_file->commit();
+    if (md_file) md_file->commit();
+  } catch (const OutputError& e) {
+    std::cerr << "locosim: error: " << e.what() << "\n";
+    return 1;
+  }
+  if (options.output.empty()) std::cout << csv << std::flush;
+  return 0;
+}
+
 int summarizeCommand(const SummarizeOptions& options) {
+  std::error_code error;
+  if (std::filesystem::is_directory(options.files.front(), error)) return summarizeSweep(options);
   RunSummaryTable table;
   std::vector<InputFile> inputs;
   try {
@@ -95,7 +140,10 @@ void addSummarizeCommand(CLI::App& app, int& exit_code) {
       "summarize",
       "One table over result files: a row per file with its scenario, the config values that differ\n"
       "between the files and the figures of its /summary (CSV, and Markdown with --markdown).");
-  summarize->add_option("FILE", options->files, "result files (HDF5, written by locosim run or compare)")->required();
+  summarize->add_option("FILE", options->files,
+                        "result files (HDF5, written by locosim run or compare), or one sweep directory\n"
+                        "(locosim sweep -o DIR: a row per point, its swept values and figures)")
+      ->required();
   summarize->add_option("-o,--output", options->output, "CSV file to write (default: standard output)");
   summarize->add_option("--markdown", options->markdown, "also write the table as Markdown to this file");
   summarize->add_option("--baseline", options->baseline,
