@@ -62,6 +62,8 @@ add_executable(locosim_tests
   sensors/sensor_config_test.cpp
   sensors/sensor_suite_test.cpp
   studies/adhesion_curve_study_test.cpp
+  studies/random_sampling_test.cpp
+  studies/sweep_definition_test.cpp
   track/clothoid_test.cpp
   track/track_design_test.cpp
   track/irregularity_psd_test.cpp
