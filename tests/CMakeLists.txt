@@ -113,6 +113,8 @@ add_test(NAME scripts.contact_table_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/contact_table_tool_test.sh $<TARGET_FILE:locosim_contact_table> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.sensor_error_tool
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sensor_error_tool_test.sh $<TARGET_FILE:locosim_sensor_error>)
+add_test(NAME cli.sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.output_safety
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_safety_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 # A private one-node Slurm cluster (scripts/slurm_one_node.sh, docs/slurm.md); skipped (77)
@@ -120,6 +122,10 @@ add_test(NAME cli.output_safety
 add_test(NAME cli.slurm_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_cluster_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.slurm_cluster PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm LABELS cli TIMEOUT 120)
+# `locosim sweep --slurm` on such a cluster: its table equals the local sweep's.
+add_test(NAME cli.sweep_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_slurm_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm LABELS cli TIMEOUT 300)
 
 # Replays of the fuzz targets' regression inputs and seeds (tests/fuzz, docs/testing.md).
 add_subdirectory(fuzz)

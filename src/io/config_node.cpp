@@ -7,6 +7,7 @@
 #include <functional>
 #include <fstream>
 #include <regex>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -21,7 +22,8 @@ struct ConfigNode::Document {
   YAML::Node root;
   YAML::Node resolved;
   std::set<std::string> read;  // dotted paths of every key looked up
-  std::set<std::string> taken_whole;  // keys read as a whole value (yamlText): their contents are not checked
+  std::set<std::string> taken_whole;
+  std::map<std::string, std::string> overridden;  // key path → "key=value" of the override that set it  // keys read as a whole value (yamlText): their contents are not checked
 };
 
 namespace {
@@ -185,6 +187,7 @@ ConfigNode ConfigNode::loadFile(const std::string& path, const std::vector<Confi
       std::string name;
       std::vector<std::size_t> indices;
     };
+    root.document_->overridden[o.key] = o.key + "=" + o.value;
     std::vector<Step> steps;
     for (std::size_t start = 0;;) {
       const std::size_t dot = o.key.find('.', start);
@@ -249,6 +252,13 @@ const std::string& ConfigNode::fileName() const { return document_->file; }
 std::string ConfigNode::pathOf(const std::string& key) const { return joinPath(path_, key); }
 
 std::string ConfigNode::where(const std::string& key) const {
+  // A value an override put in place has no line in the file: say where it came from instead.
+  for (std::string path = pathOf(key); !path.empty();) {
+    const auto found = document_->overridden.find(path);
+    if (found != document_->overridden.end()) return document_->file + " (with " + found->second + ")";
+    const std::size_t cut = path.find_last_of(".[");
+    path = cut == std::string::npos ? "" : path.substr(0, cut);
+  }
   if (!key.empty() && node_.IsMap()) {
     for (const auto& entry : node_)
       if (entry.first.Scalar() == key) return markText(document_->file, entry.second.Mark());
