@@ -405,9 +405,13 @@ int runTask(const SweepOptions& options) {
   std::vector<std::size_t> indices;
   try {
     plan = directory.readPlan();
+    const std::string base_text = ConfigNode::readInputFile(plan.base_config, "config file", ConfigNode::kMaxFileBytes);
     for (const std::string& id : taskPoints(options.task_list, static_cast<std::size_t>(options.task_index))) {
       const auto at = std::find_if(plan.points.begin(), plan.points.end(), [&](const PlannedPoint& p) { return p.id == id; });
       if (at == plan.points.end()) throw ConfigError(options.task_list + ": point " + id + " is not in the sweep plan");
+      if (pointFingerprint(base_text, at->overrides) != at->fingerprint)
+        throw ConfigError(plan.base_config + ": changed since the sweep was planned; point " + at->label() +
+                          " would not run the planned scenario. Submit the sweep afresh into a new directory");
       if (directory.status(*at).state != PointState::Done) indices.push_back(static_cast<std::size_t>(at - plan.points.begin()));
     }
   } catch (const ConfigError& e) {

@@ -15,6 +15,12 @@ std::string PlannedPoint::label() const {
   return text + ")";
 }
 
+std::string pointFingerprint(const std::string& base_text, const std::vector<ConfigOverride>& overrides) {
+  std::string identity = base_text;
+  for (const ConfigOverride& o : overrides) identity += '\n' + o.key + '=' + o.value;
+  return sha256Hex(identity);
+}
+
 SweepPlan planSweep(const SweepDefinition& sweep) {
   namespace fs = std::filesystem;
   SweepPlan plan;
@@ -29,9 +35,7 @@ SweepPlan planSweep(const SweepDefinition& sweep) {
     planned.id = point.id;
     planned.swept = point.swept;
     planned.overrides = point.overrides;
-    std::string identity = base_text;
-    for (const ConfigOverride& o : point.overrides) identity += '\n' + o.key + '=' + o.value;
-    planned.fingerprint = sha256Hex(identity);
+    planned.fingerprint = pointFingerprint(base_text, planned.overrides);
     try {
       loadScenario(plan.base_config, planned.overrides);
     } catch (const ConfigError& e) {

@@ -33,6 +33,9 @@ struct SweepPlan {
   std::vector<PlannedPoint> points;
 };
 
+/// SHA-256 of the base config's text and a point's overrides (key=value, in order).
+std::string pointFingerprint(const std::string& base_text, const std::vector<ConfigOverride>& overrides);
+
 /// The plan of `sweep`: every point's overrides and fingerprint, each point validated (`invalid`).
 /// Throws ConfigError when the base config cannot be read.
 SweepPlan planSweep(const SweepDefinition& sweep);
