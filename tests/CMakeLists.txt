@@ -88,6 +88,8 @@ add_test(NAME scripts.plot_track
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_track_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_irregularity_psd
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_irregularity_psd_test.sh $<TARGET_FILE:locosim> ${PROJECT_SOURCE_DIR})
+add_test(NAME scripts.plot_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.plot_curving
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_curving_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts.lateral_load_shift

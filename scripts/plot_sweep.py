@@ -1,0 +1,561 @@
+#!/usr/bin/python3
+"""locosim — plot one figure of a parameter sweep against one or two swept parameters.
+
+Owns: reading the summary CSV `locosim sweep` writes (leading `# key: value` provenance
+lines, among them `# swept: a,b,c` naming the swept columns; then a header row and one
+row per sweep point: `point`, `status`, the swept parameters, `file`, `error`, then the
+figures), checking the names asked for against it, and drawing the figure (the metric)
+into one PNG, written atomically:
+
+* one parameter (--x): the metric against x, one line with markers per group. Where
+  several points share an x and a group (e.g. Monte Carlo samples) every point is drawn
+  faint and the line joins their means. A text parameter (e.g. `variant`) is a categorical
+  axis in the order of the sweep.
+* two parameters (--x, --y): one panel per group, each a grid of cells over (x, y)
+  coloured by the metric (one colour scale for all panels) and annotated with its value
+  (the mean and the count where several points share a cell); a cell without a value
+  says why (failed, invalid, pending, nan).
+
+The groups are the values of --group (one or more swept columns, comma-separated, or
+`none`); by default the other swept columns that take more than one value among the
+sweep's points, except one in which every point has a value of its own (a sampled
+parameter: its points are samples, not groups). Only points with status `done` are
+drawn; the title says how many of the sweep's points are not (and why) and how many
+have no value of the metric. Parameters and metrics are named exactly as in the header
+(e.g. `friction.conditions.dry.mu_s`). The unit of the axis is taken from the metric's
+name (`_N`, `_J`, `_s`, `_m`, ... before an `_axle<k>`; else 1); --scale multiplies the
+values and --unit then names the unit they are in. What it shares with the other
+scripts (the error type, exit status, atomic PNG output) is in locosim_plotting.py.
+
+Usage: scripts/plot_sweep.py SUMMARY.csv --metric NAME --x PARAM [--y PARAM]
+           [--group PARAM[,PARAM...]|none] [--scale FACTOR --unit TEXT] -o OUT.png
+
+Exit status: 0 on success (the PNG path is printed), 2 on a missing file or one that is
+not a sweep summary, an unknown metric or parameter (the message lists the valid ones),
+or no plotted point with a value of the metric.
+"""
+
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+import textwrap
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (backend must be chosen first)
+from matplotlib.lines import Line2D  # noqa: E402
+import numpy as np  # noqa: E402
+
+import locosim_plotting as lp  # noqa: E402
+
+# The columns every summary has, in this order around the swept ones.
+LEADING = ("point", "status")
+TRAILING = ("file", "error")
+
+# The values of `status`; only `done` points are plotted.
+STATUSES = ("done", "failed", "invalid", "pending")
+
+# The provenance line naming the swept columns.
+SWEPT_KEY = "swept"
+
+# Units a figure's name ends in (before an optional `_axle<k>`), longest first.
+UNIT_SUFFIX = re.compile(r"_(kN|kW|kJ|MJ|Pa|N|J|W|s|m)(_axle\d+)?$")
+
+# Group colours and markers (cycled).
+COLOURS = ["tab:blue", "tab:red", "tab:green", "tab:orange", "tab:purple", "tab:brown",
+           "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">", "*"]
+
+# Scattered points (a sampled parameter) are annotated with their values up to this many.
+MAX_ANNOTATED = 60
+
+
+# --------------------------------------------------------------------------- reading
+
+
+class Summary:
+    """A sweep summary CSV: provenance, column names and rows as {column: text}."""
+
+    def __init__(self, path, provenance, header, rows, swept, figures):
+        self.path = path
+        self.provenance = provenance  # {key: value} of the `# key: value` lines
+        self.header = header
+        self.rows = rows
+        self.swept = swept            # the swept parameters' columns, in file order
+        self.figures = figures        # the figure columns (after `error`)
+
+
+def not_a_summary(path, why):
+    return lp.ResultError(f"{path}: not a sweep summary CSV (as `locosim sweep` writes): {why}")
+
+
+def read_summary(path):
+    """The Summary at `path`; ResultError naming the file if it is not one."""
+    if not os.path.isfile(path):
+        raise lp.ResultError(f"{path}: no such file" if not os.path.exists(path)
+                             else f"{path}: not a regular file")
+    provenance = {}
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            lines = f.read().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise not_a_summary(path, f"cannot read it as UTF-8 text ({exc})")
+    first = 0
+    while first < len(lines) and (lines[first].startswith("#") or not lines[first].strip()):
+        key, sep, value = lines[first][1:].partition(":")
+        if sep and lines[first].startswith("#"):
+            provenance.setdefault(key.strip(), value.strip())
+        first += 1
+    table = [row for row in csv.reader(lines[first:]) if row]
+    if not table:
+        raise not_a_summary(path, "it has no header row")
+    header = [name.strip() for name in table[0]]
+    if tuple(header[:2]) != LEADING:
+        raise not_a_summary(path, f"its header starts with '{','.join(header[:2])}', "
+                            f"expected '{','.join(LEADING)}'")
+    missing = [name for name in TRAILING if name not in header]
+    if missing:
+        raise not_a_summary(path, f"its header has no column {' or '.join(missing)}")
+    duplicated = sorted({name for name in header if header.count(name) > 1})
+    if duplicated:
+        raise not_a_summary(path, f"column(s) {', '.join(duplicated)} appear more than once")
+    file_at, error_at = header.index("file"), header.index("error")
+    if error_at != file_at + 1:
+        raise not_a_summary(path, "its `error` column does not follow its `file` column")
+    between = header[2:file_at]
+    figures = header[error_at + 1:]
+    if SWEPT_KEY in provenance:
+        swept = [name.strip() for name in provenance[SWEPT_KEY].split(",") if name.strip()]
+        absent = [name for name in swept if name not in between]
+        if absent:
+            raise not_a_summary(path, f"'# {SWEPT_KEY}:' names {', '.join(absent)}, which "
+                                "is not a column between `status` and `file`")
+    else:
+        swept = between
+    if not figures:
+        raise not_a_summary(path, "it has no figure columns after `error`")
+    rows = []
+    for number, row in enumerate(table[1:], start=first + 2):
+        if len(row) != len(header):
+            raise not_a_summary(path, f"line {number} has {len(row)} fields, the header "
+                                f"{len(header)}")
+        values = dict(zip(header, (value.strip() for value in row)))
+        if values["status"] not in STATUSES:
+            raise not_a_summary(path, f"line {number}: status '{values['status']}', expected "
+                                f"one of {', '.join(STATUSES)}")
+        rows.append(values)
+    if not rows:
+        raise not_a_summary(path, "it has no sweep points")
+    return Summary(path, provenance, header, rows, swept, figures)
+
+
+def number(text):
+    """float(text); NaN for '' and 'nan'; None if it is not a number."""
+    if text == "" or text.lower() == "nan":
+        return math.nan
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def has_value(row, column):
+    """True if row[column] is a number other than NaN."""
+    value = number(row[column])
+    return value is not None and not math.isnan(value)
+
+
+def is_numeric(rows, column):
+    """True if every non-empty value of `column` is a number."""
+    values = [row[column] for row in rows if row[column] != ""]
+    return bool(values) and all(number(v) is not None for v in values)
+
+
+class Axis:
+    """The values one parameter takes at the sweep's points, in plotting order.
+
+    Numbers are sorted (an empty or nan value, if any, last); text (a categorical axis)
+    keeps the order of the sweep.
+    """
+
+    def __init__(self, name, rows):
+        self.name = name
+        self.numeric = is_numeric(rows, name)
+        values = [self.value(row) for row in rows]
+        if self.numeric:
+            finite = sorted({v for v in values if not math.isnan(v)})
+            self.levels = finite + ([math.nan] if any(math.isnan(v) for v in values) else [])
+        else:
+            self.levels = list(dict.fromkeys(values))
+
+    def value(self, row):
+        return number(row[self.name]) if self.numeric else row[self.name]
+
+    def index(self, row):
+        value = self.value(row)
+        if self.numeric and math.isnan(value):
+            return len(self.levels) - 1
+        return self.levels.index(value)
+
+    def label(self, level):
+        return f"{level:g}" if self.numeric else str(level)
+
+
+# --------------------------------------------------------------------------- names
+
+
+def check_name(summary, name, kind, valid):
+    """ResultError unless `name` is one of `valid`; the message lists them."""
+    if name not in valid:
+        raise lp.ResultError(f"{summary.path}: unknown {kind} '{name}'; the {kind}s of this "
+                             f"sweep are: {', '.join(valid)}")
+
+
+def default_groups(summary, used):
+    """The swept columns other than `used` that vary between the sweep's points, less one
+    in which each point has its own value (a sampled parameter)."""
+    groups, n = [], len(summary.rows)
+    for name in summary.swept:
+        if name in used:
+            continue
+        distinct = {row[name] for row in summary.rows}
+        if len(distinct) > 1 and not (len(distinct) == n and n > 2):
+            groups.append(name)
+    return groups
+
+
+def parse_groups(summary, text, used):
+    if text.strip().lower() == "none":
+        return []
+    names = [name.strip() for name in text.split(",") if name.strip()]
+    for name in names:
+        check_name(summary, name, "parameter", summary.swept)
+        if name in used:
+            raise lp.ResultError(f"{summary.path}: --group {name} is also --x or --y")
+    return names
+
+
+def group_label(row, groups):
+    return ", ".join(f"{name}={row[name]}" for name in groups)
+
+
+def group_order(summary, groups):
+    """A sort key of rows that orders the groups by their values (numbers ascending, text
+    in the order of the sweep), the first group column first."""
+    axes = [Axis(name, summary.rows) for name in groups]
+    return lambda row: tuple(axis.index(row) for axis in axes)
+
+
+def metric_unit(metric):
+    match = UNIT_SUFFIX.search(metric)
+    return match.group(1) if match else "1"
+
+
+# --------------------------------------------------------------------------- title
+
+
+def census(summary, done, metric):
+    """'n of N points plotted; k failed, ...' for the title."""
+    counts = {status: sum(row["status"] == status for row in summary.rows) for status in STATUSES}
+    without = sum(not has_value(row, metric) for row in done)
+    plotted = len(done) - without
+    missing = [f"{counts[s]} {s}" for s in STATUSES[1:] if counts[s]]
+    if without:
+        missing.append(f"{without} done without a value")
+    text = f"{plotted} of {len(summary.rows)} points plotted"
+    return text + ("; missing: " + ", ".join(missing) if missing else "; none missing")
+
+
+def figure_title(summary, done, metric, parameters):
+    first = summary.provenance.get("description") or summary.provenance.get("title") \
+        or os.path.basename(summary.path)
+    return (f"{first}\n{metric} against {' and '.join(parameters)} — "
+            f"{census(summary, done, metric)}")
+
+
+# --------------------------------------------------------------------------- one parameter
+
+
+def plot_lines(ax, summary, done, metric, scale, x_axis, groups):
+    """The metric against x, one line per group; means over repeated points."""
+    by_group = {}
+    for row in sorted(done, key=group_order(summary, groups)):
+        if not has_value(row, metric) or (x_axis.numeric and math.isnan(x_axis.value(row))):
+            continue
+        x = x_axis.value(row) if x_axis.numeric else x_axis.index(row)
+        by_group.setdefault(group_label(row, groups), []).append((x, number(row[metric]) * scale))
+    handles, repeated_any = [], False
+    n_groups = len(by_group)
+    for k, (label, points) in enumerate(by_group.items()):
+        colour, marker = COLOURS[k % len(COLOURS)], MARKERS[k % len(MARKERS)]
+        # On a categorical axis the groups are set side by side so they do not hide each other.
+        shift = 0.0 if x_axis.numeric or n_groups == 1 else 0.25 * (k / (n_groups - 1) - 0.5)
+        xs = sorted({x for x, _ in points})
+        per_x = [[y for x, y in points if x == level] for level in xs]
+        counts = sorted({len(ys) for ys in per_x})
+        mean = [float(np.mean(ys)) for ys in per_x]
+        shown = [x + shift for x in xs]
+        if counts[-1] > 1:
+            repeated_any = True
+            ax.scatter([x + shift for x, _ in points], [y for _, y in points], s=14,
+                       color=colour, marker=marker, alpha=0.35, linewidths=0)
+            n = f"{counts[0]}" if len(counts) == 1 else f"{counts[0]}–{counts[-1]}"
+            text = (f"{label}: " if label else "") + f"mean of {n} points per x"
+        else:
+            text = label or metric
+        ax.plot(shown, mean, color=colour, marker=marker, linewidth=1.4, markersize=5)
+        handles.append(Line2D([], [], color=colour, marker=marker, linewidth=1.4, label=text))
+    if repeated_any:
+        handles.append(Line2D([], [], color="0.4", marker="o", linestyle="none", alpha=0.35,
+                              markersize=4, label="faint: each point"))
+    if not x_axis.numeric:
+        ax.set_xticks(range(len(x_axis.levels)))
+        ax.set_xticklabels(x_axis.levels, rotation=20 if len(x_axis.levels) > 3 else 0,
+                           ha="right" if len(x_axis.levels) > 3 else "center")
+        ax.set_xlim(-0.5, len(x_axis.levels) - 0.5)
+    ax.grid(True, alpha=0.3)
+    if handles and (len(handles) > 1 or groups or repeated_any):
+        ax.legend(handles=handles, fontsize=8, loc="best")
+
+
+# --------------------------------------------------------------------------- two parameters
+
+
+def cell_grid(summary, rows, metric, scale, x_axis, y_axis):
+    """(values, counts, reasons) of one panel's points: the mean metric per (y, x) cell,
+    how many points with a value it has, and for a cell without one why not (the status
+    of its points that are not done, or nan)."""
+    shape = (len(y_axis.levels), len(x_axis.levels))
+    sums, counts = np.zeros(shape), np.zeros(shape, dtype=int)
+    reasons = {}
+    for row in rows:
+        cell = (y_axis.index(row), x_axis.index(row))
+        if row["status"] != "done":
+            reasons.setdefault(cell, row["status"])
+        elif has_value(row, metric):
+            sums[cell] += number(row[metric]) * scale
+            counts[cell] += 1
+        else:
+            reasons[cell] = "nan"
+    with np.errstate(invalid="ignore"):
+        values = np.where(counts > 0, sums / np.maximum(counts, 1), np.nan)
+    return values, counts, reasons
+
+
+def draw_cells(ax, values, counts, reasons, x_axis, y_axis, norm, cmap):
+    ny, nx = values.shape
+    mesh = ax.pcolormesh(np.arange(nx + 1) - 0.5, np.arange(ny + 1) - 0.5,
+                         np.ma.masked_invalid(values), cmap=cmap, norm=norm, shading="flat")
+    ax.set_facecolor("0.88")
+    for i in range(ny):
+        for j in range(nx):
+            if counts[i, j]:
+                shade = cmap(norm(values[i, j]))
+                light = 0.299 * shade[0] + 0.587 * shade[1] + 0.114 * shade[2] > 0.55
+                text = value_text(values[i, j]) + (f"\n(mean of {counts[i, j]})"
+                                                 if counts[i, j] > 1 else "")
+                ax.text(j, i, text, ha="center", va="center", fontsize=7,
+                        color="black" if light else "white")
+            else:
+                ax.text(j, i, reasons.get((i, j), "—"), ha="center", va="center",
+                        fontsize=7, color="0.3", style="italic")
+    ax.set_xticks(range(nx))
+    ax.set_xticklabels([x_axis.label(level) for level in x_axis.levels],
+                       rotation=20 if nx > 4 else 0, ha="right" if nx > 4 else "center")
+    ax.set_yticks(range(ny))
+    ax.set_yticklabels([y_axis.label(level) for level in y_axis.levels])
+    ax.set_xlabel(x_axis.name)
+    ax.set_ylabel(y_axis.name)
+    return mesh
+
+
+def draw_scatter(ax, rows, metric, scale, x_axis, y_axis, norm, cmap):
+    """One panel's points at their (x, y), coloured by the metric and annotated; points
+    without a value as grey crosses. For sampled parameters, which fill no grid."""
+    done = [row for row in rows if row["status"] == "done" and has_value(row, metric)]
+    xs = [x_axis.value(row) for row in done]
+    ys = [y_axis.value(row) for row in done]
+    values = [number(row[metric]) * scale for row in done]
+    mesh = ax.scatter(xs, ys, c=values, cmap=cmap, norm=norm, s=36, edgecolors="black",
+                      linewidths=0.4, zorder=3)
+    if len(done) <= MAX_ANNOTATED:
+        for x, y, value in zip(xs, ys, values):
+            ax.annotate(value_text(value), (x, y), xytext=(4, 3), textcoords="offset points",
+                        fontsize=6)
+    others = [row for row in rows if row not in done]
+    for status in STATUSES + ("nan",):
+        chosen = [row for row in others if (row["status"] if row["status"] != "done"
+                                            else "nan") == status]
+        if chosen:
+            ax.scatter([x_axis.value(row) for row in chosen],
+                       [y_axis.value(row) for row in chosen], marker="x", color="0.45",
+                       s=30, zorder=2, label=f"{status} ({len(chosen)})")
+    if others:
+        ax.legend(fontsize=7, loc="best")
+    ax.grid(True, alpha=0.3)
+    ax.set_xlabel(x_axis.name)
+    ax.set_ylabel(y_axis.name)
+    return mesh
+
+
+def is_scattered(summary, groups, x_axis, y_axis):
+    """True if the points of the panels fill less than half of the cells of their grid
+    (numeric x and y only; e.g. a sampled parameter): they are drawn as a scatter."""
+    cells = len(x_axis.levels) * len(y_axis.levels)
+    if not (x_axis.numeric and y_axis.numeric) or cells <= 25:
+        return False
+    filled = {}
+    for row in summary.rows:
+        filled.setdefault(group_label(row, groups), set()).add(
+            (x_axis.index(row), y_axis.index(row)))
+    return max(len(f) for f in filled.values()) < 0.5 * cells
+
+
+def draw_grid(summary, args, groups, unit, title):
+    x_axis, y_axis = Axis(args.x, summary.rows), Axis(args.y, summary.rows)
+    labels = list(dict.fromkeys(group_label(row, groups) for row in
+                                sorted(summary.rows, key=group_order(summary, groups))))
+    panels = []
+    for label in labels:
+        rows = [row for row in summary.rows if group_label(row, groups) == label]
+        panels.append((label, rows) + cell_grid(summary, rows, args.metric, args.scale,
+                                                x_axis, y_axis))
+    scattered = is_scattered(summary, groups, x_axis, y_axis)
+    finite = np.concatenate([p[2][np.isfinite(p[2])] for p in panels])
+    if scattered:  # the colours are the points' own values, not cell means
+        finite = np.array([number(row[args.metric]) * args.scale for row in summary.rows
+                           if row["status"] == "done" and has_value(row, args.metric)])
+    low, high = float(finite.min()), float(finite.max())
+    if low == high:
+        low, high = low - 0.5 * abs(low or 1.0), high + 0.5 * abs(high or 1.0)
+    norm = matplotlib.colors.Normalize(low, high)
+    cmap = plt.get_cmap("viridis")
+    columns = min(len(panels), 3)
+    rows_of_panels = -(-len(panels) // columns)
+    if scattered:
+        width, height = 5.5, 4.5
+    else:
+        width = max(3.5, 0.9 * len(x_axis.levels) + 1.6)
+        height = max(2.8, 0.55 * len(y_axis.levels) + 1.4)
+    fig, axes = plt.subplots(rows_of_panels, columns, squeeze=False, layout="constrained",
+                             figsize=(max(7.0, width * columns + 1.5),
+                                      height * rows_of_panels + 1.0))
+    mesh = None
+    for ax, (label, rows, values, counts, reasons) in zip(axes.flat, panels):
+        if scattered:
+            mesh = draw_scatter(ax, rows, args.metric, args.scale, x_axis, y_axis, norm, cmap)
+        else:
+            mesh = draw_cells(ax, values, counts, reasons, x_axis, y_axis, norm, cmap)
+        if label:
+            ax.set_title(label, fontsize=9)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.set_visible(False)
+    fig.suptitle(wrap(title, fig), fontsize=10)
+    colorbar = fig.colorbar(mesh, ax=[ax for ax in axes.flat if ax.get_visible()])
+    colorbar.set_label(f"{args.metric} [{unit}]")
+    colorbar.formatter.set_powerlimits((-3, 5))
+    colorbar.update_ticks()
+    return fig
+
+
+def wrap(title, fig):
+    """The title with lines longer than the figure is wide broken at word boundaries."""
+    width = int(fig.get_figwidth() * 13)
+    return "\n".join(textwrap.fill(line, width) for line in title.split("\n"))
+
+
+def value_text(value):
+    """A cell's value: four significant digits, positional where that stays short."""
+    if value == 0 or 1e-3 <= abs(value) < 1e6:
+        return np.format_float_positional(value, precision=4, unique=False, fractional=False,
+                                          trim="-")
+    return f"{value:.3e}"
+
+
+# --------------------------------------------------------------------------- figure
+
+
+def draw(summary, args):
+    valid_parameters = summary.swept
+    check_name(summary, args.metric, "metric", summary.figures)
+    check_name(summary, args.x, "parameter", valid_parameters)
+    if args.y is not None:
+        check_name(summary, args.y, "parameter", valid_parameters)
+        if args.y == args.x:
+            raise lp.ResultError(f"{summary.path}: --x and --y are both '{args.x}'")
+    used = [args.x] + ([args.y] if args.y else [])
+    done = [row for row in summary.rows if row["status"] == "done"]
+    if not is_numeric(summary.rows, args.metric) and any(
+            row[args.metric] != "" for row in summary.rows):
+        raise lp.ResultError(f"{summary.path}: column '{args.metric}' holds text, not numbers")
+    with_value = [row for row in done if has_value(row, args.metric)]
+    if not with_value:
+        raise lp.ResultError(f"{summary.path}: no point with status done has a value of "
+                             f"{args.metric} ({census(summary, done, args.metric)})")
+    groups = (parse_groups(summary, args.group, used) if args.group is not None
+              else default_groups(summary, used))
+    unit = args.unit or metric_unit(args.metric)
+    title = figure_title(summary, done, args.metric, used)
+    if args.y is not None:
+        return draw_grid(summary, args, groups, unit, title)
+    x_axis = Axis(args.x, summary.rows)
+    fig, ax = plt.subplots(figsize=(9.0 if x_axis.numeric else max(9.0, 1.3 * len(x_axis.levels)),
+                                    5.5))
+    plot_lines(ax, summary, done, args.metric, args.scale, x_axis, groups)
+    ax.set_xlabel(args.x)
+    ax.set_ylabel(f"{args.metric} [{unit}]")
+    ax.set_title(wrap(title, fig), fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+# --------------------------------------------------------------------------- command line
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(
+        usage="%(prog)s SUMMARY.csv --metric NAME --x PARAM [--y PARAM] [--group PARAM] "
+              "[--scale FACTOR --unit TEXT] -o OUT.png",
+        description="Plot one figure of a `locosim sweep` summary CSV against one swept "
+                    "parameter (lines, one per group) or two (a grid of cells per group).")
+    parser.add_argument("file", metavar="SUMMARY.csv", help="summary written by `locosim sweep`")
+    parser.add_argument("--metric", required=True, metavar="NAME",
+                        help="figure column to plot, e.g. mean_tractive_effort_N")
+    parser.add_argument("--x", required=True, metavar="PARAM", help="swept column along x")
+    parser.add_argument("--y", metavar="PARAM", help="swept column along y (a grid of cells)")
+    parser.add_argument("--group", metavar="PARAM[,PARAM...]|none",
+                        help="swept column(s) whose values make the lines or panels "
+                             "(default: the other swept columns that vary; none: one group)")
+    parser.add_argument("--scale", type=float, default=1.0, metavar="FACTOR",
+                        help="multiply the metric by FACTOR (needs --unit)")
+    parser.add_argument("--unit", metavar="TEXT", help="unit of the (scaled) metric")
+    parser.add_argument("-o", "--output", metavar="OUT.png", required=True, help="PNG to write")
+    args = parser.parse_args(argv)
+    if args.scale != 1.0 and not args.unit:
+        parser.error("--scale needs --unit naming the unit the scaled values are in")
+    if not math.isfinite(args.scale) or args.scale == 0.0:
+        parser.error(f"--scale {args.scale}: expected a finite, non-zero factor")
+    return args
+
+
+def plot(args):
+    """Draws args.metric of the summary args.file and returns the PNG written."""
+    lp.check_output_dir(args.output)
+    summary = read_summary(args.file)
+    if os.path.exists(args.output) and os.path.samefile(args.file, args.output):
+        raise lp.ResultError(f"{args.output}: the output would overwrite the summary")
+    lp.save_atomically(draw(summary, args), args.output)
+    return args.output
+
+
+def main(argv=None):
+    args = parse_args(argv)
+    return lp.run("plot_sweep.py", lambda: plot(args))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
