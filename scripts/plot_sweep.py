@@ -14,14 +14,16 @@ into one PNG, written atomically:
 * two parameters (--x, --y): one panel per group, each a grid of cells over (x, y)
   coloured by the metric (one colour scale for all panels) and annotated with its value
   (the mean and the count where several points share a cell); a cell without a value
-  says why (failed, invalid, pending, nan).
+  says why (failed, invalid, pending, nan). Numeric x and y whose points fill less than
+  half of the cells (a sampled parameter) are drawn as points at their (x, y) instead.
 
 The groups are the values of --group (one or more swept columns, comma-separated, or
 `none`); by default the other swept columns that take more than one value among the
 sweep's points, except one in which every point has a value of its own (a sampled
 parameter: its points are samples, not groups). Only points with status `done` are
-drawn; the title says how many of the sweep's points are not (and why) and how many
-have no value of the metric. Parameters and metrics are named exactly as in the header
+drawn; the title (after the summary's `# description:` or `# title:`, else its file
+name) says how many of the sweep's points are not (and why) and how many have no value
+of the metric. Parameters and metrics are named exactly as in the header
 (e.g. `friction.conditions.dry.mu_s`). The unit of the axis is taken from the metric's
 name (`_N`, `_J`, `_s`, `_m`, ... before an `_axle<k>`; else 1); --scale multiplies the
 values and --unit then names the unit they are in. What it shares with the other
