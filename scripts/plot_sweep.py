@@ -14,13 +14,15 @@ into one PNG, written atomically:
 * two parameters (--x, --y): one panel per group, each a grid of cells over (x, y)
   coloured by the metric (one colour scale for all panels) and annotated with its value
   (the mean and the count where several points share a cell); a cell without a value
-  says why (failed, invalid, pending, nan). Numeric x and y whose points fill less than
-  half of the cells (a sampled parameter) are drawn as points at their (x, y) instead.
+  says why (failed, invalid, pending, nan). Points that fill less than half of the cells
+  of their panel, or a parameter of more than 30 values (a sampled one), are drawn as
+  points at their (x, y) instead.
 
 The groups are the values of --group (one or more swept columns, comma-separated, or
 `none`); by default the other swept columns that take more than one value among the
-sweep's points, except one in which every point has a value of its own (a sampled
-parameter: its points are samples, not groups). Only points with status `done` are
+sweep's points, except one with more values than half the points (a sampled parameter:
+its points are samples, not groups; a grid column has at most half as many values as
+points). More than 40 lines or 24 panels is an error. Only points with status `done` are
 drawn; the title (after the summary's `# description:` or `# title:`, else its file
 name) says how many of the sweep's points are not (and why) and how many have no value
 of the metric. Parameters and metrics are named exactly as in the header
@@ -34,7 +36,7 @@ Usage: scripts/plot_sweep.py SUMMARY.csv --metric NAME --x PARAM [--y PARAM]
 
 Exit status: 0 on success (the PNG path is printed), 2 on a missing file or one that is
 not a sweep summary, an unknown metric or parameter (the message lists the valid ones),
-or no plotted point with a value of the metric.
+no plotted point with a value of the metric, or too many groups.
 """
 
 import argparse
@@ -70,7 +72,17 @@ UNIT_SUFFIX = re.compile(r"_(kN|kW|kJ|MJ|Pa|N|J|W|s|m)(_axle\d+)?$")
 # Group colours and markers (cycled).
 COLOURS = ["tab:blue", "tab:red", "tab:green", "tab:orange", "tab:purple", "tab:brown",
            "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
-MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">", "*"]
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">"]  # 9 against 10 colours: 90 pairs
+
+# A legend of more entries than this goes to the right of the axes.
+MAX_LEGEND_INSIDE = 8
+
+# The most lines (one parameter) and panels (two parameters) drawn; more is an error.
+MAX_LINES = 40
+MAX_PANELS = 24
+
+# A grid of cells has at most this many along an axis; more values are drawn as a scatter.
+MAX_CELLS_PER_AXIS = 30
 
 # Scattered points (a sampled parameter) are annotated with their values up to this many.
 MAX_ANNOTATED = 60
@@ -193,6 +205,8 @@ class Axis:
             self.levels = finite + ([math.nan] if any(math.isnan(v) for v in values) else [])
         else:
             self.levels = list(dict.fromkeys(values))
+        self._positions = {level: i for i, level in enumerate(self.levels)
+                           if not (self.numeric and math.isnan(level))}
 
     def value(self, row):
         return number(row[self.name]) if self.numeric else row[self.name]
@@ -201,10 +215,29 @@ class Axis:
         value = self.value(row)
         if self.numeric and math.isnan(value):
             return len(self.levels) - 1
-        return self.levels.index(value)
+        return self._positions[value]
+
+    def position(self, row):
+        """Where the row goes along the axis: its value, or a category's index."""
+        return self.value(row) if self.numeric else self.index(row)
 
     def label(self, level):
         return f"{level:g}" if self.numeric else str(level)
+
+    def categorical_ticks(self, ax, along):
+        """Ticks named by the categories on axis `along` ("x" or "y") of a text parameter."""
+        if self.numeric:
+            return
+        n = len(self.levels)
+        if along == "x":
+            ax.set_xticks(range(n))
+            ax.set_xticklabels(self.levels, rotation=20 if n > 3 else 0,
+                               ha="right" if n > 3 else "center")
+            ax.set_xlim(-0.5, n - 0.5)
+        else:
+            ax.set_yticks(range(n))
+            ax.set_yticklabels(self.levels)
+            ax.set_ylim(-0.5, n - 0.5)
 
 
 # --------------------------------------------------------------------------- names
@@ -224,10 +257,19 @@ def default_groups(summary, used):
     for name in summary.swept:
         if name in used:
             continue
-        distinct = {row[name] for row in summary.rows}
-        if len(distinct) > 1 and not (len(distinct) == n and n > 2):
+        distinct = len({row[name] for row in summary.rows})
+        # A column of a grid takes at most n/2 values once another column varies too.
+        if distinct > 1 and not (distinct > n / 2 and n > 2):
             groups.append(name)
     return groups
+
+
+def check_group_count(summary, groups, count, limit, what):
+    """ResultError if `count` groups are more than `limit` lines or panels."""
+    if count > limit:
+        raise lp.ResultError(
+            f"{summary.path}: the groups ({', '.join(groups)}) make {count} {what}, more "
+            f"than the {limit} drawn at most; choose fewer with --group (or --group none)")
 
 
 def parse_groups(summary, text, used):
@@ -288,16 +330,20 @@ def plot_lines(ax, summary, done, metric, scale, x_axis, groups):
     for row in sorted(done, key=group_order(summary, groups)):
         if not has_value(row, metric) or (x_axis.numeric and math.isnan(x_axis.value(row))):
             continue
-        x = x_axis.value(row) if x_axis.numeric else x_axis.index(row)
-        by_group.setdefault(group_label(row, groups), []).append((x, number(row[metric]) * scale))
+        by_group.setdefault(group_label(row, groups), []).append(
+            (x_axis.position(row), number(row[metric]) * scale))
     handles, repeated_any = [], False
     n_groups = len(by_group)
+    check_group_count(summary, groups, n_groups, MAX_LINES, "lines")
     for k, (label, points) in enumerate(by_group.items()):
         colour, marker = COLOURS[k % len(COLOURS)], MARKERS[k % len(MARKERS)]
         # On a categorical axis the groups are set side by side so they do not hide each other.
         shift = 0.0 if x_axis.numeric or n_groups == 1 else 0.25 * (k / (n_groups - 1) - 0.5)
-        xs = sorted({x for x, _ in points})
-        per_x = [[y for x, y in points if x == level] for level in xs]
+        by_x = {}
+        for x, y in points:
+            by_x.setdefault(x, []).append(y)
+        xs = sorted(by_x)
+        per_x = [by_x[x] for x in xs]
         counts = sorted({len(ys) for ys in per_x})
         mean = [float(np.mean(ys)) for ys in per_x]
         shown = [x + shift for x in xs]
@@ -314,13 +360,12 @@ def plot_lines(ax, summary, done, metric, scale, x_axis, groups):
     if repeated_any:
         handles.append(Line2D([], [], color="0.4", marker="o", linestyle="none", alpha=0.35,
                               markersize=4, label="faint: each point"))
-    if not x_axis.numeric:
-        ax.set_xticks(range(len(x_axis.levels)))
-        ax.set_xticklabels(x_axis.levels, rotation=20 if len(x_axis.levels) > 3 else 0,
-                           ha="right" if len(x_axis.levels) > 3 else "center")
-        ax.set_xlim(-0.5, len(x_axis.levels) - 0.5)
+    x_axis.categorical_ticks(ax, "x")
     ax.grid(True, alpha=0.3)
-    if handles and (len(handles) > 1 or groups or repeated_any):
+    if len(handles) > MAX_LEGEND_INSIDE:
+        ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                  ncol=1 + len(handles) // 30)
+    elif handles and (len(handles) > 1 or groups or repeated_any):
         ax.legend(handles=handles, fontsize=8, loc="best")
 
 
@@ -379,8 +424,8 @@ def draw_scatter(ax, rows, metric, scale, x_axis, y_axis, norm, cmap):
     """One panel's points at their (x, y), coloured by the metric and annotated; points
     without a value as grey crosses. For sampled parameters, which fill no grid."""
     done = [row for row in rows if row["status"] == "done" and has_value(row, metric)]
-    xs = [x_axis.value(row) for row in done]
-    ys = [y_axis.value(row) for row in done]
+    xs = [x_axis.position(row) for row in done]
+    ys = [y_axis.position(row) for row in done]
     values = [number(row[metric]) * scale for row in done]
     mesh = ax.scatter(xs, ys, c=values, cmap=cmap, norm=norm, s=36, edgecolors="black",
                       linewidths=0.4, zorder=3)
@@ -388,28 +433,34 @@ def draw_scatter(ax, rows, metric, scale, x_axis, y_axis, norm, cmap):
         for x, y, value in zip(xs, ys, values):
             ax.annotate(value_text(value), (x, y), xytext=(4, 3), textcoords="offset points",
                         fontsize=6)
-    others = [row for row in rows if row not in done]
+    plotted = {id(row) for row in done}
+    others = [row for row in rows if id(row) not in plotted]
     for status in STATUSES + ("nan",):
         chosen = [row for row in others if (row["status"] if row["status"] != "done"
                                             else "nan") == status]
         if chosen:
-            ax.scatter([x_axis.value(row) for row in chosen],
-                       [y_axis.value(row) for row in chosen], marker="x", color="0.45",
+            ax.scatter([x_axis.position(row) for row in chosen],
+                       [y_axis.position(row) for row in chosen], marker="x", color="0.45",
                        s=30, zorder=2, label=f"{status} ({len(chosen)})")
     if others:
         ax.legend(fontsize=7, loc="best")
     ax.grid(True, alpha=0.3)
+    x_axis.categorical_ticks(ax, "x")
+    y_axis.categorical_ticks(ax, "y")
     ax.set_xlabel(x_axis.name)
     ax.set_ylabel(y_axis.name)
     return mesh
 
 
 def is_scattered(summary, groups, x_axis, y_axis):
-    """True if the points of the panels fill less than half of the cells of their grid
-    (numeric x and y only; e.g. a sampled parameter): they are drawn as a scatter."""
+    """True if the points of a panel fill less than half of the cells of their grid, or
+    an axis has more than MAX_CELLS_PER_AXIS values (e.g. a sampled parameter): then they
+    are drawn as a scatter."""
     cells = len(x_axis.levels) * len(y_axis.levels)
-    if not (x_axis.numeric and y_axis.numeric) or cells <= 25:
+    if cells <= 25:
         return False
+    if max(len(x_axis.levels), len(y_axis.levels)) > MAX_CELLS_PER_AXIS:
+        return True
     filled = {}
     for row in summary.rows:
         filled.setdefault(group_label(row, groups), set()).add(
@@ -421,6 +472,7 @@ def draw_grid(summary, args, groups, unit, title):
     x_axis, y_axis = Axis(args.x, summary.rows), Axis(args.y, summary.rows)
     labels = list(dict.fromkeys(group_label(row, groups) for row in
                                 sorted(summary.rows, key=group_order(summary, groups))))
+    check_group_count(summary, groups, len(labels), MAX_PANELS, "panels")
     panels = []
     for label in labels:
         rows = [row for row in summary.rows if group_label(row, groups) == label]
@@ -505,8 +557,8 @@ def draw(summary, args):
     if args.y is not None:
         return draw_grid(summary, args, groups, unit, title)
     x_axis = Axis(args.x, summary.rows)
-    fig, ax = plt.subplots(figsize=(9.0 if x_axis.numeric else max(9.0, 1.3 * len(x_axis.levels)),
-                                    5.5))
+    width = 9.0 if x_axis.numeric else min(30.0, max(9.0, 1.3 * len(x_axis.levels)))
+    fig, ax = plt.subplots(figsize=(width, 5.5))
     plot_lines(ax, summary, done, args.metric, args.scale, x_axis, groups)
     ax.set_xlabel(args.x)
     ax.set_ylabel(f"{args.metric} [{unit}]")
