@@ -5,6 +5,9 @@
 # wet_patch_length_m). Each mode gives a PNG: one parameter with the default groups,
 # a categorical x (variant), several points per x and group (the means drawn), the sampled
 # column left out of the default groups, two parameters (one panel per variant), scaled.
+# The figures hold what the fixtures do: each line point is the mean of the done points at
+# its x (read from the fixture here), the title counts the missing points, a failed or
+# pending cell says so.
 # An unknown metric or parameter exits 2 listing the valid names; a file that is not a
 # summary exits 2 naming it.
 # Usage: plot_sweep_test.sh SOURCE_DIR
@@ -84,6 +87,71 @@ png monte_carlo "$work/monte_carlo.csv" --metric mean_tractive_effort_N --x wet_
 png two_parameters "$work/grid.csv" --metric mean_tractive_effort_N --x wet_patch_length_m --y mu0_dry
 png two_one_panel "$work/monte_carlo.csv" --metric slip_energy_J_axle1 --x wet_patch_length_m \
   --y friction.conditions.dry.mu_s
+
+# What is drawn: the lines' means against the fixtures' own values (read here with csv),
+# the failed and pending points left out and named in the title and in their cells.
+/usr/bin/python3 - "$source_dir/scripts" "$work" <<'PY' || { echo "FAIL: the figures' contents"; exit 1; }
+import csv
+import sys
+
+sys.path.insert(0, sys.argv[1])
+work = sys.argv[2]
+import plot_sweep  # noqa: E402
+
+
+def rows(name):
+    with open(f"{work}/{name}", newline="") as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def figure(*argv):
+    args = plot_sweep.parse_args(list(argv) + ["-o", f"{work}/unused.png"])
+    return plot_sweep.draw(plot_sweep.read_summary(args.file), args)
+
+
+def close(a, b):
+    return abs(a - b) <= 1e-9 * max(abs(a), abs(b), 1.0)
+
+
+grid = rows("grid.csv")
+fig = figure(f"{work}/grid.csv", "--metric", "rail_energy_J", "--x", "mu0_dry", "--group", "variant",
+             "--scale", "1e-6", "--unit", "MJ")
+ax = fig.axes[0]
+assert "15 of 18 points plotted; missing: 2 failed, 1 pending" in ax.get_title(), ax.get_title()
+assert ax.get_ylabel() == "rail_energy_J [MJ]", ax.get_ylabel()
+lines = [line for line in ax.get_lines() if len(line.get_xdata())]
+assert len(lines) == 2, len(lines)
+for line, variant in zip(lines, ("axle:ac_induction", "bogie:ac_induction")):
+    for x, y in zip(line.get_xdata(), line.get_ydata()):
+        energies = [float(r["rail_energy_J"]) for r in grid
+                    if r["variant"] == variant and float(r["mu0_dry"]) == x and r["status"] == "done"]
+        assert len(energies) in (2, 3) and close(y, 1e-6 * sum(energies) / len(energies)), (variant, x, y)
+legend = [t.get_text() for t in ax.get_legend().get_texts()]
+assert "variant=axle:ac_induction: mean of 2–3 points per x" in legend, legend
+
+samples = rows("monte_carlo.csv")
+fig = figure(f"{work}/monte_carlo.csv", "--metric", "mean_tractive_effort_N", "--x", "wet_patch_length_m")
+ax = fig.axes[0]
+lines = [line for line in ax.get_lines() if len(line.get_xdata())]
+assert len(lines) == 1, "the sampled mu_s must not make groups"
+assert list(lines[0].get_xdata()) == [0, 50, 100, 150], lines[0].get_xdata()
+for x, y in zip(lines[0].get_xdata(), lines[0].get_ydata()):
+    efforts = [float(r["mean_tractive_effort_N"]) for r in samples
+               if float(r["wet_patch_length_m"]) == x and r["status"] == "done"]
+    assert len(efforts) == 4 and close(y, sum(efforts) / 4), (x, y)
+assert "16 of 17 points plotted; missing: 1 invalid" in ax.get_title(), ax.get_title()
+
+fig = figure(f"{work}/grid.csv", "--metric", "mean_tractive_effort_N", "--x", "wet_patch_length_m",
+             "--y", "mu0_dry")
+panels = [ax for ax in fig.axes if ax.get_title()]
+assert [ax.get_title() for ax in panels] == ["variant=axle:ac_induction", "variant=bogie:ac_induction"]
+cells = {(round(t.get_position()[0]), round(t.get_position()[1])): t.get_text() for t in panels[1].texts}
+# x = 0, 50, 100 m and y = 0.30, 0.35, 0.40 are cells 0..2.
+assert cells[(0, 0)] == "pending" and cells[(2, 2)] == "failed", cells
+effort = [float(r["mean_tractive_effort_N"]) for r in grid if r["variant"] == "bogie:ac_induction"
+          and r["wet_patch_length_m"] == "50" and r["mu0_dry"] == "0.35"]
+assert close(float(cells[(1, 1)]), round(effort[0], -2)), (cells[(1, 1)], effort)
+PY
 
 fails() {  # fails WHAT TEXT ARGS...: the script must exit 2 with TEXT in its message
   local what=$1 text=$2
