@@ -8,28 +8,31 @@ figures), checking the names asked for against it, and drawing the figure (the m
 into one PNG, written atomically:
 
 * one parameter (--x): the metric against x, one line with markers per group. Where
-  several points share an x and a group (e.g. Monte Carlo samples) every point is drawn
-  faint and the line joins their means. A text parameter (e.g. `variant`) is a categorical
-  axis in the order of the sweep.
+  several points share an x and a group (Monte Carlo samples, a pooled column) every
+  point is drawn faint and the line joins their means. A sampled x (below) is drawn as
+  its points and the means of up to 12 bins of x of equal count. A text parameter
+  (e.g. `variant`) is a categorical axis in the order of the sweep.
 * two parameters (--x, --y): one panel per group, each a grid of cells over (x, y)
   coloured by the metric (one colour scale for all panels) and annotated with its value
   (the mean and the count where several points share a cell); a cell without a value
   says why (failed, invalid, pending, nan). Points that fill less than half of the cells
-  of their panel, or a parameter of more than 30 values (a sampled one), are drawn as
-  points at their (x, y) instead.
+  of their panel, or a parameter of more than 30 values, are drawn as points at their
+  (x, y) instead.
 
 The groups are the values of --group (one or more swept columns, comma-separated, or
-`none`); by default the other swept columns that take more than one value among the
-sweep's points, except one with more values than half the points (a sampled parameter:
-its points are samples, not groups; a grid column has at most half as many values as
-points). More than 40 lines or 24 panels is an error. Only points with status `done` are
-drawn; the title (after the summary's `# description:` or `# title:`, else its file
-name) says how many of the sweep's points are not (and why) and how many have no value
-of the metric. Parameters and metrics are named exactly as in the header
-(e.g. `friction.conditions.dry.mu_s`). The unit of the axis is taken from the metric's
-name (`_N`, `_J`, `_s`, `_m`, ... before an `_axle<k>`; else 1); --scale multiplies the
-values and --unit then names the unit they are in. What it shares with the other
-scripts (the error type, exit status, atomic PNG output) is in locosim_plotting.py.
+`none`); by default the other swept columns that take more than one value, less the
+sampled ones: numbers with more values than half the points (a grid axis has at most
+half as many once another column varies) or more than 10 values not evenly spaced (a
+grid's range is; a value list is short). The swept columns neither on an axis nor a group
+are pooled, and the title says so. More than 40 lines or 24 panels is an error. Only
+points with status `done` are drawn; the title (after the sweep's name, `# sweep:`, else
+`# description:` or `# title:`, else the file name) says how many of the sweep's points
+are not (and why) and how many have no value of the metric. Parameters and metrics are
+named exactly as in the header (e.g. `friction.conditions.dry.mu_s`). The unit of the
+axis is taken from the metric's name (`_N`, `_J`, `_s`, `_m`, ... before an `_axle<k>`;
+else 1); --scale multiplies the values and --unit then names the unit they are in. What
+it shares with the other scripts (the error type, exit status, atomic PNG output) is in
+locosim_plotting.py.
 
 Usage: scripts/plot_sweep.py SUMMARY.csv --metric NAME --x PARAM [--y PARAM]
            [--group PARAM[,PARAM...]|none] [--scale FACTOR --unit TEXT] -o OUT.png
@@ -76,6 +79,13 @@ MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<", ">"]  # 9 against 10 colours:
 
 # A legend of more entries than this goes to the right of the axes.
 MAX_LEGEND_INSIDE = 8
+
+# A numeric column of more values than this, not evenly spaced, is a sampled parameter.
+MAX_GRID_VALUES = 10
+
+# A sampled x is drawn as points and the means of this many bins of equal count (at most).
+MIN_BINS = 3
+MAX_BINS = 12
 
 # The most lines (one parameter) and panels (two parameters) drawn; more is an error.
 MAX_LINES = 40
@@ -250,18 +260,33 @@ def check_name(summary, name, kind, valid):
                              f"sweep are: {', '.join(valid)}")
 
 
+def is_sampled(rows, name):
+    """True if the column looks like a sampled parameter rather than a grid axis: numbers,
+    and more values than half the points (a grid axis has at most n/2 once another column
+    varies too) or more than MAX_GRID_VALUES values that are not evenly spaced (a grid's
+    range is; a value list is short)."""
+    if not is_numeric(rows, name):
+        return False
+    levels = np.array(sorted({v for v in (number(row[name]) for row in rows)
+                              if not math.isnan(v)}))
+    if len(levels) > len(rows) / 2 and len(rows) > 2:
+        return True
+    if len(levels) <= MAX_GRID_VALUES:
+        return False
+    steps = np.diff(levels)
+    return float(steps.max() - steps.min()) > 1e-6 * float(levels[-1] - levels[0])
+
+
+def varying(summary, used):
+    """The swept columns other than `used` that take more than one value."""
+    return [name for name in summary.swept if name not in used
+            and len({row[name] for row in summary.rows}) > 1]
+
+
 def default_groups(summary, used):
-    """The swept columns other than `used` that vary between the sweep's points, less one
-    in which each point has its own value (a sampled parameter)."""
-    groups, n = [], len(summary.rows)
-    for name in summary.swept:
-        if name in used:
-            continue
-        distinct = len({row[name] for row in summary.rows})
-        # A column of a grid takes at most n/2 values once another column varies too.
-        if distinct > 1 and not (distinct > n / 2 and n > 2):
-            groups.append(name)
-    return groups
+    """The varying swept columns other than `used`, less the sampled ones (their points are
+    samples, not groups)."""
+    return [name for name in varying(summary, used) if not is_sampled(summary.rows, name)]
 
 
 def check_group_count(summary, groups, count, limit, what):
@@ -314,11 +339,19 @@ def census(summary, done, metric):
     return text + ("; missing: " + ", ".join(missing) if missing else "; none missing")
 
 
-def figure_title(summary, done, metric, parameters):
-    first = summary.provenance.get("description") or summary.provenance.get("title") \
-        or os.path.basename(summary.path)
-    return (f"{first}\n{metric} against {' and '.join(parameters)} — "
-            f"{census(summary, done, metric)}")
+def figure_title(summary, done, metric, parameters, groups):
+    """The sweep's name, what is plotted against what, the census of the points and the
+    swept columns neither on an axis nor a group (their points are pooled)."""
+    if summary.provenance.get("sweep"):
+        first = f"sweep {summary.provenance['sweep']} ({os.path.basename(summary.path)})"
+    else:
+        first = summary.provenance.get("description") or summary.provenance.get("title") \
+            or os.path.basename(summary.path)
+    title = f"{first}\n{metric} against {' and '.join(parameters)} — {census(summary, done, metric)}"
+    pooled = [name for name in varying(summary, parameters) if name not in groups]
+    if pooled:
+        title += f"\npooled over {', '.join(pooled)}"
+    return title
 
 
 # --------------------------------------------------------------------------- one parameter
@@ -335,8 +368,23 @@ def plot_lines(ax, summary, done, metric, scale, x_axis, groups):
     handles, repeated_any = [], False
     n_groups = len(by_group)
     check_group_count(summary, groups, n_groups, MAX_LINES, "lines")
+    sampled_x = x_axis.numeric and is_sampled(summary.rows, x_axis.name)
     for k, (label, points) in enumerate(by_group.items()):
         colour, marker = COLOURS[k % len(COLOURS)], MARKERS[k % len(MARKERS)]
+        if sampled_x and len(points) >= 2 * MIN_BINS:
+            # Samples of x: each point, and the mean of bins of equal count along x.
+            repeated_any = True
+            points = sorted(points)
+            ax.scatter([x for x, _ in points], [y for _, y in points], s=14, color=colour,
+                       marker=marker, alpha=0.35, linewidths=0)
+            bins = min(MAX_BINS, max(MIN_BINS, round(math.sqrt(len(points)) / 1.5)))
+            chunks = np.array_split(np.array(points), bins)
+            ax.plot([c[:, 0].mean() for c in chunks], [c[:, 1].mean() for c in chunks],
+                    color=colour, marker=marker, linewidth=1.4, markersize=5)
+            text = (f"{label}: " if label else "") + \
+                f"mean of {bins} bins of x of equal count ({len(points)} points)"
+            handles.append(Line2D([], [], color=colour, marker=marker, linewidth=1.4, label=text))
+            continue
         # On a categorical axis the groups are set side by side so they do not hide each other.
         shift = 0.0 if x_axis.numeric or n_groups == 1 else 0.25 * (k / (n_groups - 1) - 0.5)
         by_x = {}
@@ -553,7 +601,7 @@ def draw(summary, args):
     groups = (parse_groups(summary, args.group, used) if args.group is not None
               else default_groups(summary, used))
     unit = args.unit or metric_unit(args.metric)
-    title = figure_title(summary, done, args.metric, used)
+    title = figure_title(summary, done, args.metric, used, groups)
     if args.y is not None:
         return draw_grid(summary, args, groups, unit, title)
     x_axis = Axis(args.x, summary.rows)

@@ -119,6 +119,7 @@ fig = figure(f"{work}/grid.csv", "--metric", "rail_energy_J", "--x", "mu0_dry", 
 ax = fig.axes[0]
 assert "15 of 18 points plotted; missing: 2 failed, 1 pending" in ax.get_title(), ax.get_title()
 assert ax.get_ylabel() == "rail_energy_J [MJ]", ax.get_ylabel()
+assert "pooled over wet_patch_length_m" in ax.get_title(), ax.get_title()
 lines = [line for line in ax.get_lines() if len(line.get_xdata())]
 assert len(lines) == 2, len(lines)
 for line, variant in zip(lines, ("axle:ac_induction", "bogie:ac_induction")):
@@ -140,6 +141,22 @@ for x, y in zip(lines[0].get_xdata(), lines[0].get_ydata()):
                if float(r["wet_patch_length_m"]) == x and r["status"] == "done"]
     assert len(efforts) == 4 and close(y, sum(efforts) / 4), (x, y)
 assert "16 of 17 points plotted; missing: 1 invalid" in ax.get_title(), ax.get_title()
+assert "pooled over friction.conditions.dry.mu_s" in ax.get_title(), ax.get_title()
+
+# A sampled x: the points, and the means of three bins of equal count (6, 5, 5 of the 16).
+fig = figure(f"{work}/monte_carlo.csv", "--metric", "mean_tractive_effort_N", "--x",
+             "friction.conditions.dry.mu_s", "--group", "none")
+ax = fig.axes[0]
+lines = [line for line in ax.get_lines() if len(line.get_xdata())]
+assert len(lines) == 1, len(lines)
+done = sorted((float(r["friction.conditions.dry.mu_s"]), float(r["mean_tractive_effort_N"]))
+              for r in samples if r["status"] == "done")
+start = 0
+for k, size in enumerate((6, 5, 5)):
+    chunk = done[start:start + size]
+    start += size
+    assert close(lines[0].get_xdata()[k], sum(x for x, _ in chunk) / size), k
+    assert close(lines[0].get_ydata()[k], sum(y for _, y in chunk) / size), k
 
 fig = figure(f"{work}/grid.csv", "--metric", "mean_tractive_effort_N", "--x", "wet_patch_length_m",
              "--y", "mu0_dry")
