@@ -451,7 +451,7 @@ def draw_cells(ax, values, counts, reasons, x_axis, y_axis, norm, cmap):
             if counts[i, j]:
                 shade = cmap(norm(values[i, j]))
                 light = 0.299 * shade[0] + 0.587 * shade[1] + 0.114 * shade[2] > 0.55
-                text = value_text(values[i, j]) + (f"\n(mean of {counts[i, j]})"
+                text = value_text(values[i, j], norm.vmax - norm.vmin) + (f"\n(mean of {counts[i, j]})"
                                                  if counts[i, j] > 1 else "")
                 ax.text(j, i, text, ha="center", va="center", fontsize=7,
                         color="black" if light else "white")
@@ -479,7 +479,7 @@ def draw_scatter(ax, rows, metric, scale, x_axis, y_axis, norm, cmap):
                       linewidths=0.4, zorder=3)
     if len(done) <= MAX_ANNOTATED:
         for x, y, value in zip(xs, ys, values):
-            ax.annotate(value_text(value), (x, y), xytext=(4, 3), textcoords="offset points",
+            ax.annotate(value_text(value, norm.vmax - norm.vmin), (x, y), xytext=(4, 3), textcoords="offset points",
                         fontsize=6)
     plotted = {id(row) for row in done}
     others = [row for row in rows if id(row) not in plotted]
@@ -570,12 +570,17 @@ def wrap(title, fig):
     return "\n".join(textwrap.fill(line, width) for line in title.split("\n"))
 
 
-def value_text(value):
-    """A cell's value: four significant digits, positional where that stays short."""
-    if value == 0 or 1e-3 <= abs(value) < 1e6:
-        return np.format_float_positional(value, precision=4, unique=False, fractional=False,
-                                          trim="-")
-    return f"{value:.3e}"
+def value_text(value, span):
+    """A value as text with the significant digits (4 to 8) that resolve a hundredth of
+    `span` (the colour scale's range), positional where that stays short."""
+    digits = 4
+    if value != 0 and span > 0:
+        digits = math.ceil(math.log10(abs(value))) - math.floor(math.log10(span / 100))
+        digits = min(8, max(4, digits))
+    if value == 0 or 1e-3 <= abs(value) < 10 ** max(6, digits):
+        return np.format_float_positional(value, precision=digits, unique=False,
+                                          fractional=False, trim="-")
+    return f"{value:.{digits - 1}e}"
 
 
 # --------------------------------------------------------------------------- figure
