@@ -48,60 +48,39 @@ std::size_t baselineRow(const std::string& text, const std::vector<std::string>&
                     std::to_string(files.size()));
 }
 
-/// `locosim summarize DIR` for a sweep's directory: the sweep's one table (studies/sweep_table.h).
-int summarizeSweep(const SummarizeOptions& options) {
-  const SweepDirectory directory(options.files.front());
-  SweepTable table;
-  SweepPlan plan;
-  try {
-    if (options.files.size() != 1) throw ConfigError(options.files.front() + ": a sweep directory is summarized alone; give it without other files");
-    if (!options.baseline.empty()) throw ConfigError("--baseline: not for a sweep directory (its table has a row per point)");
-    plan = directory.readPlan();
-    std::vector<PointStatus> statuses;
-    for (const PlannedPoint& p : plan.points) statuses.push_back(directory.status(p));
-    table = buildSweepTable(plan, directory, statuses);
-    const std::vector<InputFile> inputs = {{"sweep plan", directory.planFile()}};
-    if (!options.output.empty()) checkOutputTarget(options.output, inputs, MissingDirectory::Refuse, "-o");
-    if (!options.markdown.empty()) checkOutputTarget(options.markdown, inputs, MissingDirectory::Refuse, "--markdown");
-  } catch (const ConfigError& e) {
-    std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
-    return 2;
-  }
-  const std::string csv = summaryCsv(table.table, table.header);
-  try {
-    std::unique_ptr<OutputFile> csv_file, md_file;
-    if (!options.output.empty()) {
-      csv_file = std::make_unique<OutputFile>(options.output);
-      csv_file->writeText(csv);
-    }
-    if (!options.markdown.empty()) {
-      md_file = std::make_unique<OutputFile>(options.markdown);
-      md_file->writeText(summaryMarkdown(table.table, "Sweep " + plan.name, table.header));
-    }
-    if (csv_file) csv_file->commit();
-    if (md_file) md_file->commit();
-  } catch (const OutputError& e) {
-    std::cerr << "locosim: error: " << e.what() << "\n";
-    return 1;
-  }
-  if (options.output.empty()) std::cout << csv << std::flush;
-  return 0;
-}
-
 int summarizeCommand(const SummarizeOptions& options) {
-  std::error_code error;
-  if (std::filesystem::is_directory(options.files.front(), error)) return summarizeSweep(options);
   RunSummaryTable table;
+  std::vector<std::pair<std::string, std::string>> header;
+  std::string title;
   std::vector<InputFile> inputs;
   try {
-    std::vector<RunRecord> records;
-    for (const std::string& file : options.files) {
-      records.push_back(readRunRecord(file));
-      inputs.push_back({"result file", file});
+    std::error_code error;
+    if (std::filesystem::is_directory(options.files.front(), error)) {
+      // A sweep's directory: the sweep's one table (studies/sweep_table.h).
+      const SweepDirectory directory(options.files.front());
+      if (options.files.size() != 1)
+        throw ConfigError(options.files.front() + ": a sweep directory is summarized alone; give it without other files");
+      if (!options.baseline.empty()) throw ConfigError("--baseline: not for a sweep directory (its table has a row per point)");
+      const SweepPlan plan = directory.readPlan();
+      std::vector<PointStatus> statuses;
+      for (const PlannedPoint& p : plan.points) statuses.push_back(directory.status(p));
+      SweepTable sweep = buildSweepTable(plan, directory, statuses);
+      table = std::move(sweep.table);
+      header = std::move(sweep.header);
+      title = "Sweep " + plan.name;
+      inputs.push_back({"sweep plan", directory.planFile()});
+    } else {
+      std::vector<RunRecord> records;
+      for (const std::string& file : options.files) {
+        records.push_back(readRunRecord(file));
+        inputs.push_back({"result file", file});
+      }
+      std::optional<std::size_t> baseline;
+      if (!options.baseline.empty()) baseline = baselineRow(options.baseline, options.files);
+      table = buildRunSummaryTable(records, baseline);
+      header = summaryProvenance(options.files);
+      title = "Summary of " + std::to_string(options.files.size()) + " runs";
     }
-    std::optional<std::size_t> baseline;
-    if (!options.baseline.empty()) baseline = baselineRow(options.baseline, options.files);
-    table = buildRunSummaryTable(records, baseline);
     if (!options.output.empty()) checkOutputTarget(options.output, inputs, MissingDirectory::Refuse, "-o");
     if (!options.markdown.empty()) checkOutputTarget(options.markdown, inputs, MissingDirectory::Refuse, "--markdown");
     if (!options.output.empty() && options.output == options.markdown)
@@ -110,7 +89,6 @@ int summarizeCommand(const SummarizeOptions& options) {
     std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
     return 2;
   }
-  const auto header = summaryProvenance(options.files);
   const std::string csv = summaryCsv(table, header);
   try {
     std::unique_ptr<OutputFile> csv_file, md_file;
@@ -120,7 +98,7 @@ int summarizeCommand(const SummarizeOptions& options) {
     }
     if (!options.markdown.empty()) {
       md_file = std::make_unique<OutputFile>(options.markdown);
-      md_file->writeText(summaryMarkdown(table, "Summary of " + std::to_string(options.files.size()) + " runs", header));
+      md_file->writeText(summaryMarkdown(table, title, header));
     }
     if (csv_file) csv_file->commit();
     if (md_file) md_file->commit();

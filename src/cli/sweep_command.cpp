@@ -248,15 +248,7 @@ int checkOnly(const Prepared& prepared, const SweepOptions& options) {
   return prepared.invalid ? 1 : 0;
 }
 
-int localSweep(const SweepOptions& options) {
-  Prepared prepared;
-  try {
-    prepared = prepare(options);
-  } catch (const ConfigError& e) {
-    std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
-    return 2;
-  }
-  if (options.check) return checkOnly(prepared, options);
+int runLocally(const Prepared& prepared, const SweepOptions& options) {
   const SweepPlan& plan = prepared.plan;
   const SweepDirectory& directory = *prepared.directory;
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
@@ -297,15 +289,7 @@ int localSweep(const SweepOptions& options) {
   return collect(plan, directory);
 }
 
-int slurmSweep(const SweepOptions& options) {
-  Prepared prepared;
-  try {
-    prepared = prepare(options);
-  } catch (const ConfigError& e) {
-    std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
-    return 2;
-  }
-  if (options.check) return checkOnly(prepared, options);
+int runOnSlurm(const Prepared& prepared, const SweepOptions& options) {
   const SweepPlan& plan = prepared.plan;
   const SweepDirectory& directory = *prepared.directory;
   if (prepared.to_run.empty()) {
@@ -384,6 +368,19 @@ int slurmSweep(const SweepOptions& options) {
     }
   }
   return collect(plan, directory);
+}
+
+/// The sweep file's points validated and the directory prepared, then run locally or on Slurm.
+int sweepCommand(const SweepOptions& options) {
+  Prepared prepared;
+  try {
+    prepared = prepare(options);
+  } catch (const ConfigError& e) {
+    std::cerr << "locosim: error: " << oneLine(e.what()) << "\n";
+    return 2;
+  }
+  if (options.check) return checkOnly(prepared, options);
+  return options.slurm ? runOnSlurm(prepared, options) : runLocally(prepared, options);
 }
 
 int collectCommand(const SweepOptions& options) {
@@ -482,7 +479,7 @@ void addSweepCommand(CLI::App& app, int& exit_code) {
     if (slurm_only && !options->slurm) throw CLI::ValidationError("locosim sweep", "--points-per-task, --array-throttle, --sbatch-arg and --no-wait go with --slurm");
     if (collecting) exit_code = collectCommand(*options);
     else if (tasking) exit_code = runTask(*options);
-    else exit_code = options->slurm ? slurmSweep(*options) : localSweep(*options);
+    else exit_code = sweepCommand(*options);
     (void)sweep;
   });
 }

@@ -16,19 +16,8 @@ trap 'bash "$cluster_script" stop "$cluster"; rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-start_output=$(bash "$cluster_script" start "$cluster" 2>"$work/start.err")
-status=$?
-if [ "$status" -eq 77 ]; then
-  echo "SKIP: no Slurm cluster can be started here:"
-  cat "$work/start.err"
-  exit 77
-fi
-if [ "$status" -ne 0 ] || [ "$start_output" != "export SLURM_CONF=$cluster/slurm.conf" ]; then
-  echo "FAIL: start exited $status, printed '$start_output'"
-  cat "$work/start.err"
-  exit 1
-fi
-eval "$start_output"
+source "$(dirname "$0")/test_cluster.sh"
+start_test_cluster "$cluster"
 echo "cluster started in $(cat "$cluster/start_seconds") s"
 
 # Each task: its start time, 2 s of work, its end time (seconds since the epoch).

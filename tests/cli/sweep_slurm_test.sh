@@ -9,37 +9,19 @@
 set -u
 locosim=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 source_dir=$2
-cluster_script=$source_dir/scripts/slurm_one_node.sh
 work=$(mktemp -d /tmp/locosim-sweep-slurm.XXXXXX)
 chmod 755 "$work"   # munged requires a socket path searchable by all
 cluster=$work/cluster
-trap 'bash "$cluster_script" stop "$cluster" >/dev/null 2>&1; rm -rf "$work"' EXIT
+trap 'bash "$source_dir/scripts/slurm_one_node.sh" stop "$cluster" >/dev/null 2>&1; rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/sweep_fixtures.sh"
+source "$(dirname "$0")/test_cluster.sh"
 rows() { grep -v '^#' "$1" | tail -n +2; }
 
-start_output=$(bash "$cluster_script" start "$cluster" 2>"$work/start.err")
-status=$?
-if [ "$status" -eq 77 ]; then
-  echo "SKIP: no Slurm cluster can be started here:"
-  cat "$work/start.err"
-  exit 77
-fi
-[ "$status" -eq 0 ] || { echo "FAIL: the cluster did not start (exit $status)"; cat "$work/start.err"; exit 1; }
-eval "$start_output"
+start_test_cluster "$cluster"
 
-cat >"$work/small.yaml" <<YAML
-description: "a small sweep"
-base: $source_dir/configs/acceleration_comparison.yaml
-set:
-  simulation.duration_s: 3.0
-  friction.conditions.dry: {mu_s: 0.47, A: 0.44, B_s_per_m: 0.7, kA: 0.6, kS: 0.15}
-  output.sample_period_s: 0.1
-  output.groups: [vehicle, axles]
-grid:
-  - {name: mu0_dry, key: friction.conditions.dry.mu_s, values: [0.35, 0.45]}
-variants: [locomotive:dc_series_parallel, bogie:ac_induction, axle:ac_induction]
-YAML
+small_sweep "$work/small.yaml"
 
 t0=$(date +%s.%N)
 "$locosim" sweep "$work/small.yaml" -o "$work/local" -j 2 >"$work/log" 2>&1 || { fail "local sweep"; cat "$work/log"; }
@@ -71,13 +53,7 @@ diff <(rows "$work/local/small_summary.csv") <(rows "$work/nowait/small_summary.
   fail "the --no-wait sweep's collected table differs from the local one"
 
 # Failed and invalid points through Slurm: listed with their messages; a rerun submits the failed one alone.
-cat >"$work/mixed.yaml" <<YAML
-base: $source_dir/configs/acceleration_comparison.yaml
-set: {simulation.duration_s: 3.0, output.sample_period_s: 0.1}
-grid:
-  - {name: max_creep, key: simulation.max_creep, values: [2.0, 0.01]}
-  - {name: kp, key: control.kp_Nm, values: [1.5e6, -1]}
-YAML
+mixed_sweep "$work/mixed.yaml"
 "$locosim" sweep "$work/mixed.yaml" -o "$work/mixed" --slurm --poll-s 0.5 >"$work/log" 2>&1
 [ $? -eq 1 ] || fail "slurm sweep with failed points must exit 1"
 grep -qF "submitted 2 points as job array" "$work/log" || { fail "only the valid points are submitted"; cat "$work/log"; }

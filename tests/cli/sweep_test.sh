@@ -12,20 +12,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/sweep_fixtures.sh"
 rows() { grep -v '^#' "$1" | tail -n +2; }   # a table's rows, without provenance and header
 
-cat >"$work/small.yaml" <<YAML
-description: "a small sweep"
-base: $source_dir/configs/acceleration_comparison.yaml
-set:
-  simulation.duration_s: 3.0
-  friction.conditions.dry: {mu_s: 0.47, A: 0.44, B_s_per_m: 0.7, kA: 0.6, kS: 0.15}
-  output.sample_period_s: 0.1
-  output.groups: [vehicle, axles]
-grid:
-  - {name: mu0_dry, key: friction.conditions.dry.mu_s, values: [0.35, 0.45]}
-variants: [locomotive:dc_series_parallel, bogie:ac_induction, axle:ac_induction]
-YAML
+small_sweep "$work/small.yaml"
 
 # --check: lists the points, runs nothing.
 "$locosim" sweep "$work/small.yaml" --check >"$work/log" 2>&1 || { fail "--check"; cat "$work/log"; }
@@ -78,13 +68,7 @@ grep -qF "bad.yaml:3:" "$work/log" || { fail "bad sweep file: message names the 
 [ ! -e "$work/bad_out/sweep_plan.yaml" ] || fail "bad sweep file left a plan"
 
 # A bad value at one point and a run-time failure at another: both reported by name, the others run.
-cat >"$work/mixed.yaml" <<YAML
-base: $source_dir/configs/acceleration_comparison.yaml
-set: {simulation.duration_s: 3.0, output.sample_period_s: 0.1}
-grid:
-  - {name: max_creep, key: simulation.max_creep, values: [2.0, 0.01]}
-  - {name: kp, key: control.kp_Nm, values: [1.5e6, -1]}
-YAML
+mixed_sweep "$work/mixed.yaml"
 "$locosim" sweep "$work/mixed.yaml" -o "$work/mixed" >"$work/log" 2>&1
 [ $? -eq 1 ] || fail "a sweep with failed points must exit 1"
 grep -qF "locosim: error: sweep point p0002 (max_creep=2.0, kp=-1): " "$work/log" || { fail "invalid point by name"; cat "$work/log"; }
