@@ -20,20 +20,13 @@ double DcSeriesMotor::terminalVoltage(double current_A, double omega_rad_s) cons
 double DcSeriesMotor::solveCurrent(double voltage_V, double omega, int n) const {
   if (!(voltage_V > 0.0)) return 0.0;
   const double R = n * p_.resistance_ohm, ks = p_.saturated_flux_constant_Nm_per_A, Ik = p_.knee_current_A;
-  // f(I) = k(I)·Ω + n·R·I − V is increasing in I ≥ 0 with f(0) = −V < 0: bracket and Newton.
-  double lo = 0.0, hi = voltage_V / R;
-  double I = hi;
-  for (int iteration = 0; iteration < 60; ++iteration) {
-    const double k = ks * I / (I + Ik);
-    const double f = k * omega + R * I - voltage_V;
-    if (std::fabs(f) < 1e-9 * voltage_V) break;
-    if (f > 0.0) hi = I; else lo = I;
-    const double dk = ks * Ik / ((I + Ik) * (I + Ik));
-    double next = I - f / (dk * omega + R);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    I = next;
-  }
-  return I;
+  // k(I)·Ω + R·I = V with k(I) = k_sat·I/(I + I_knee), times (I + I_knee):
+  //   R·I² + b·I − V·I_knee = 0,  b = k_sat·Ω + R·I_knee − V,
+  // whose one positive root (the product of the roots, −V·I_knee/R, is negative) is taken in the
+  // form that does not cancel: 2·V·I_knee/(b + √D) for b > 0, (√D − b)/(2R) otherwise.
+  const double b = ks * omega + R * Ik - voltage_V;
+  const double root = std::sqrt(b * b + 4.0 * R * voltage_V * Ik);
+  return b > 0.0 ? 2.0 * voltage_V * Ik / (b + root) : (root - b) / (2.0 * R);
 }
 
 }  // namespace locosim

@@ -45,8 +45,8 @@ class DcSeriesMotor {
 
  private:
   static double clampSpeed(double omega_rad_s) { return omega_rad_s > 0.0 ? omega_rad_s : 0.0; }
-  /// Solves k(I)·Ω + n·R·I = V for I ≥ 0 (Ω ≥ 0 the sum of the n motors' speeds):
-  /// Newton, safeguarded by a bracket, on a monotone function.
+  /// Solves k(I)·Ω + n·R·I = V for I ≥ 0 (Ω ≥ 0 the sum of the n motors' speeds): the
+  /// positive root of the quadratic this is once multiplied by I + I_knee.
   double solveCurrent(double voltage_V, double omega_sum_rad_s, int motors_in_series) const;
   DcSeriesMotorParameters p_;
 };
