@@ -15,7 +15,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-300}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario_loader model_loader urdf_loader)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario_loader model_loader urdf_loader sweep_loader)
 max_len=${FUZZ_MAX_LEN:-65536}
 jobs=${FUZZ_JOBS:-1}
 extra=()

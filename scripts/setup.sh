@@ -50,7 +50,7 @@ case "$mode" in
       cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 \
         -DLOCOSIM_SANITIZE=ON -DLOCOSIM_BUILD_BENCHMARKS=OFF
       cmake --build build-sanitize -j"$jobs" --target locosim_tests \
-        scenario_loader_replay model_loader_replay urdf_loader_replay
+        scenario_loader_replay model_loader_replay urdf_loader_replay sweep_loader_replay
       ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir build-sanitize -L unit --output-on-failure -j"$jobs" || status=$?
     fi

@@ -88,6 +88,10 @@ SlurmSubmission submitSweepArray(const SweepDirectory& directory, const SweepPla
   command.push_back(submission.script);
   const CommandResult result = runCommand(command);
   const std::string output = trimmed(result.output);
+  if (result.status == 127)
+    throw ConfigError("sbatch is not installed or not on PATH (" + oneLine(output) +
+                      "); --slurm needs a Slurm client on this machine (Debian: slurm-client) and SLURM_CONF or "
+                      "/etc/slurm/slurm.conf naming the cluster");
   if (result.status != 0)
     throw ConfigError("sbatch refused the job array " + submission.script + " (exit " + std::to_string(result.status) +
                       "): " + oneLine(output.empty() ? "no message; is Slurm installed and SLURM_CONF set?" : output));

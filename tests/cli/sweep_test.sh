@@ -67,6 +67,12 @@ printf 'base: %s\ngrid:\n  - {key: control.kp_Nm, valeus: [1]}\n' "$source_dir/c
 grep -qF "bad.yaml:3:" "$work/log" || { fail "bad sweep file: message names the place"; cat "$work/log"; }
 [ ! -e "$work/bad_out/sweep_plan.yaml" ] || fail "bad sweep file left a plan"
 
+# --slurm where there is no Slurm: exit 2, saying so.
+mkdir "$work/no_slurm_bin"
+PATH="$work/no_slurm_bin" "$locosim" sweep "$work/small.yaml" -o "$work/no_slurm" --slurm >"$work/log" 2>&1
+[ $? -eq 2 ] || fail "--slurm without sbatch must exit 2"
+grep -qF "sbatch is not installed or not on PATH" "$work/log" || { fail "--slurm without sbatch: message"; cat "$work/log"; }
+
 # A bad value at one point and a run-time failure at another: both reported by name, the others run.
 mixed_sweep "$work/mixed.yaml"
 "$locosim" sweep "$work/mixed.yaml" -o "$work/mixed" >"$work/log" 2>&1

@@ -2,12 +2,13 @@
 #  * LOCOSIM_BUILD_FUZZERS=ON (clang++, scripts/fuzz.sh): <target>_fuzz, libFuzzer binaries.
 #  * otherwise, with the tests: <target>_replay, the same entry point driven by
 #    replay_main.cpp over the regression inputs and the seeds (ctest fuzz.replay.<target>).
-set(LOCOSIM_FUZZ_TARGETS scenario_loader model_loader urdf_loader)
+set(LOCOSIM_FUZZ_TARGETS scenario_loader model_loader urdf_loader sweep_loader)
 
 # The seeds each replay also runs: the real files the corpus is built from.
 set(fuzz_seeds_scenario_loader ${PROJECT_SOURCE_DIR}/configs)
 set(fuzz_seeds_model_loader ${PROJECT_SOURCE_DIR}/models/coco_locomotive.yaml)
 set(fuzz_seeds_urdf_loader ${PROJECT_SOURCE_DIR}/models/coco_locomotive.urdf)
+set(fuzz_seeds_sweep_loader ${PROJECT_SOURCE_DIR}/configs/sweeps)
 
 foreach(target IN LISTS LOCOSIM_FUZZ_TARGETS)
   if(LOCOSIM_BUILD_FUZZERS)

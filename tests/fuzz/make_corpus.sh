@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 out=${1:?usage: tests/fuzz/make_corpus.sh OUTDIR}
-mkdir -p "$out/corpus/scenario_loader" "$out/corpus/model_loader" "$out/corpus/urdf_loader"
+mkdir -p "$out/corpus/scenario_loader" "$out/corpus/model_loader" "$out/corpus/urdf_loader" "$out/corpus/sweep_loader"
 
 # Seeds: the real files (the regression inputs join them, so every libFuzzer run starts
 # from the known findings too).
@@ -15,7 +15,8 @@ cp "$root/models/coco_locomotive.yaml" "$out/corpus/model_loader/model_only.yaml
 { cat "$root/models/coco_locomotive.yaml"; printf '\n@@URDF@@\n'; cat "$root/models/coco_locomotive.urdf"; } \
   > "$out/corpus/model_loader/model_and_urdf"
 cp "$root/models/coco_locomotive.urdf" "$out/corpus/urdf_loader/"
-for target in scenario_loader model_loader urdf_loader; do
+cp "$root"/configs/sweeps/*.yaml "$out/corpus/sweep_loader/"
+for target in scenario_loader model_loader urdf_loader sweep_loader; do
   find "$root/tests/fuzz/regressions/$target" -type f ! -name '.*' -exec cp {} "$out/corpus/$target/" \;
 done
 
@@ -39,6 +40,9 @@ loader_words() { grep -ohE '"[a-z][a-z0-9_]*"' "$@" | tr -d '"'; }
 { grep -oE '<[a-z_]+|[a-z_]+="' "$root/models/coco_locomotive.urdf"
   printf '%s\n' '/>' '</link>' '</joint>' '</inertial>' 'type="planar"' 'type="fixed"' 'type="continuous"'; } |
   to_dict > "$out/urdf_loader.dict"
-for target in scenario_loader model_loader urdf_loader; do
+{ yaml_words "$root"/configs/sweeps/*.yaml
+  loader_words "$root"/src/studies/sweep_definition.cpp
+  printf '%s\n' '[0]' '[2]' 'friction.schedule' 'control.kp_Nm' 'simulation.duration_s'; } | to_dict > "$out/sweep_loader.dict"
+for target in scenario_loader model_loader urdf_loader sweep_loader; do
   echo "locosim fuzz: $target: $(ls "$out/corpus/$target" | wc -l) seed(s), $(wc -l < "$out/$target.dict") dictionary entries"
 done
