@@ -129,14 +129,16 @@ int collect(const SweepPlan& plan, const SweepDirectory& directory, bool list_pr
 std::size_t runPoints(const SweepPlan& plan, const SweepDirectory& directory, const std::vector<std::size_t>& indices,
                       std::size_t jobs, double max_output_gb) {
   const std::atomic<bool>& stop = installStopSignals();
+  // Each point's scenario is loaded twice: here for its expected cost (the order the points
+  // start in), then by the thread that runs it, so that a sweep of many points never holds
+  // more than a scenario per thread (a load costs a few milliseconds, a run seconds).
+  auto scenarioOf = [&](const PlannedPoint& p) {
+    Scenario scenario = loadScenario(plan.base_config, p.overrides);  // validated by the plan
+    scenario.name = plan.name + "_" + p.id;
+    return scenario;
+  };
   std::vector<double> costs;
-  std::vector<Scenario> scenarios(indices.size());
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    const PlannedPoint& p = plan.points[indices[k]];
-    scenarios[k] = loadScenario(plan.base_config, p.overrides);  // validated by the plan
-    scenarios[k].name = plan.name + "_" + p.id;
-    costs.push_back(estimatedRunCost_s(scenarios[k]));
-  }
+  for (std::size_t i : indices) costs.push_back(estimatedRunCost_s(scenarioOf(plan.points[i])));
   double total_cost = 0.0;
   for (double c : costs) total_cost += c;
   std::mutex report;
@@ -147,8 +149,13 @@ std::size_t runPoints(const SweepPlan& plan, const SweepDirectory& directory, co
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   runInParallel(costs, jobs, cores, [&](std::size_t k, const std::atomic<bool>& spare_core) {
     const PlannedPoint& point = plan.points[indices[k]];
-    const ResultFileRun outcome = runIntoResultFile(scenarios[k], directory.resultFile(point.id), max_output_gb, spare_core, stop);
-    scenarios[k] = Scenario{};  // its tables are no longer needed
+    ResultFileRun outcome;
+    try {
+      outcome = runIntoResultFile(scenarioOf(point), directory.resultFile(point.id), max_output_gb, spare_core, stop);
+    } catch (const ConfigError& e) {  // its config files changed since the plan was made
+      outcome.exit_code = 2;
+      outcome.error = oneLine(e.what());
+    }
     const bool cancelled = outcome.exit_code > 128 && stop.load();
     PointStatus status;
     status.state = outcome.exit_code == 0 ? PointState::Done : PointState::Failed;
