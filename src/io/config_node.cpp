@@ -54,12 +54,44 @@ std::string markText(const std::string& file, const YAML::Mark& mark) {
   return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
 }
 
+/// The nodes `node` holds with every alias expanded, counted up to just above `limit`: a
+/// document that repeats anchors inside anchors expands exponentially ("billion laughs"),
+/// and every walk over it (the checks, the messages, the resolved copy) would too.
+std::size_t expandedNodes(const YAML::Node& node, std::size_t limit) {
+  std::size_t count = 0;
+  std::function<void(const YAML::Node&)> visit = [&](const YAML::Node& n) {
+    if (++count > limit) return;
+    if (n.IsMap()) {
+      for (const auto& entry : n) {
+        visit(entry.first);
+        if (count > limit) return;
+        visit(entry.second);
+        if (count > limit) return;
+      }
+    } else if (n.IsSequence()) {
+      for (const auto& item : n) {
+        visit(item);
+        if (count > limit) return;
+      }
+    }
+  };
+  visit(node);
+  return count;
+}
+
 std::string oneLine(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(empty)";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
+  constexpr std::size_t kMaxShown = 400;  // characters of a value quoted in a message
+  std::string text;
+  if (node.IsScalar()) {
+    text = node.Scalar();
+  } else {
+    YAML::Emitter out;
+    out << YAML::Flow << node;
+    text = out.c_str();
+  }
+  if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "…";
+  return node.IsScalar() ? "'" + text + "'" : text;
 }
 
 }  // namespace
@@ -129,6 +161,10 @@ ConfigNode ConfigNode::loadText(const std::string& text, const std::string& name
     throw ConfigError(markText(name, documents[1].Mark()) + ": a second YAML document (after a '---' or '...' line); "
                       "expected one document per file");
   document->root = documents.empty() ? YAML::Node() : documents.front();
+  if (expandedNodes(document->root, kMaxExpandedNodes) > kMaxExpandedNodes)
+    throw ConfigError(name + ": holds more than " + std::to_string(kMaxExpandedNodes) +
+                      " values once its YAML aliases (*name) are expanded; expected a config of ordinary size "
+                      "(an alias repeated inside anchors grows exponentially)");
   if (!document->root.IsMap())
     throw ConfigError(name + ": expected a mapping of keys at the top level, found " + oneLine(document->root));
   rejectDuplicateKeys(document->root, "", name);
@@ -182,6 +218,9 @@ ConfigNode ConfigNode::loadFile(const std::string& path, const std::vector<Confi
     } catch (const YAML::Exception& e) {
       throw ConfigError(what + ": the value is not valid YAML: " + e.msg);
     }
+    if (expandedNodes(value, kMaxExpandedNodes) > kMaxExpandedNodes)
+      throw ConfigError(path + ": --set " + o.key + ": the value holds more than " + std::to_string(kMaxExpandedNodes) +
+                        " values once its YAML aliases are expanded");
     // "a.b[2].c": names joined by '.', each optionally followed by [index] into a list.
     struct Step {
       std::string name;

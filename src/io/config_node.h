@@ -48,7 +48,8 @@ class ConfigNode {
   /// Each of `overrides` then replaces (or adds) its key before anything is read; a path through
   /// a value that is not a mapping, or a value that is not YAML, is a ConfigError naming it.
   static ConfigNode loadFile(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
-  /// Parses YAML text (for tests); `name` stands in for the file name in messages.
+  /// Parses YAML text (for tests); `name` stands in for the file name in messages. A document
+  /// of more than kMaxExpandedNodes values with its aliases expanded is a ConfigError.
   static ConfigNode loadText(const std::string& text, const std::string& name);
   /// Reads a whole input file (`kind` names it in messages, e.g. "config file", "URDF file"),
   /// refusing before reading anything that is missing, a dangling link, a directory, a FIFO or
@@ -56,6 +57,8 @@ class ConfigNode {
   static std::string readInputFile(const std::string& path, const std::string& kind, std::uintmax_t max_bytes);
   /// The largest config file accepted (YAML parsing of hostile input is not bounded otherwise).
   static constexpr std::uintmax_t kMaxFileBytes = 4u * 1024u * 1024u;
+  /// The most values (YAML nodes) a document may hold with its aliases expanded.
+  static constexpr std::size_t kMaxExpandedNodes = 1000000;
 
   // Required values: a missing key is an error.
   double number(const std::string& key, const NumberRule& rule) const;

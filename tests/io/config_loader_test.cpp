@@ -76,6 +76,22 @@ TEST(ScenarioLoader, MissingFileIsNamed) {
   }
 }
 
+TEST(ScenarioLoader, AnAliasBombIsRefusedBeforeItIsWalked) {
+  // Ten aliases in each of nine anchors: 10^10 values once expanded, from 1 kB of text.
+  std::string text = "model: single_wheelset\nk0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int i = 1; i <= 9; ++i) {
+    text += "k" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int j = 0; j < 10; ++j) text += (j ? ", *a" : "*a") + std::to_string(i - 1);
+    text += "]\n";
+  }
+  const std::string message = errorOf(text);
+  EXPECT_NE(message.find("bad.yaml: holds more than 1000000 values once its YAML aliases (*name) are expanded"),
+            std::string::npos) << message;
+  // Aliases of ordinary size are still YAML like any other.
+  const std::string small = errorOf("model: single_wheelset\nk0: &a [1, 2]\nk1: *a\n");
+  EXPECT_EQ(small.find("aliases"), std::string::npos) << small;
+}
+
 TEST(ScenarioLoader, UnknownKeyIsNamedWithTheValidOnes) {
   // A misspelt required key: reported as missing, with the misspelling pointed out.
   const std::string message = errorOf(replaced(readFile(kCase1), "  step_s: 0.001", "  stepsize_s: 0.001"));
