@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "core/errors.h"
 
@@ -143,24 +144,66 @@ void rejectDuplicateKeys(const YAML::Node& node, const std::string& path, const 
   }
 }
 
+/// Records where a document's first event is.
+class DocumentStart : public YAML::EventHandler {
+ public:
+  bool seen = false;
+  YAML::Mark mark;
+  void OnDocumentStart(const YAML::Mark& m) override { note(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { note(m); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { note(m); }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& m) {
+    if (!seen) mark = m;
+    seen = true;
+  }
+};
+
+/// Where the first `most` documents of `text` start. Not YAML::LoadAll: yaml-cpp 0.7's LoadAll
+/// never returns on some malformed streams (a document that starts with ',' is handed over
+/// again and again while the parser stays where it is, each time adding a document: an endless
+/// loop that eats memory; jbeder/yaml-cpp#1040, fixed upstream by #1319 after 0.7). Two starts
+/// at the same place are that loop. Throws what the parser throws.
+std::vector<YAML::Mark> documentStarts(const std::string& text, std::size_t most) {
+  std::stringstream in(text);
+  YAML::Parser parser(in);
+  std::vector<YAML::Mark> starts;
+  while (starts.size() < most) {
+    DocumentStart start;
+    if (!parser.HandleNextDocument(start) || !start.seen) break;
+    starts.push_back(start.mark);
+  }
+  return starts;
+}
+
 }  // namespace
 
 ConfigNode ConfigNode::loadText(const std::string& text, const std::string& name) {
   auto document = std::make_shared<Document>();
   document->file = name;
-  std::vector<YAML::Node> documents;
+  std::vector<YAML::Mark> starts;
   try {
-    documents = YAML::LoadAll(text);
+    document->root = YAML::Load(text);  // the first document (a null node for an empty text)
+    starts = documentStarts(text, 2);
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's guard against stack overflow says only "bad file"
     throw ConfigError(markText(name, e.mark) + ": not valid YAML: nested too deep for the reader; expected a config "
                       "a few levels deep");
   } catch (const YAML::Exception& e) {
     throw ConfigError(markText(name, e.mark) + ": not valid YAML: " + e.msg);
   }
-  if (documents.size() > 1)
-    throw ConfigError(markText(name, documents[1].Mark()) + ": a second YAML document (after a '---' or '...' line); "
+  if (starts.size() > 1 && starts[1].pos == starts[0].pos)
+    throw ConfigError(markText(name, starts[1]) + ": not valid YAML: the reader cannot go on from here (a ',' or "
+                      "another flow indicator outside [ ] or { }?); expected 'key: value' lines");
+  if (starts.size() > 1)
+    throw ConfigError(markText(name, starts[1]) + ": a second YAML document (after a '---' or '...' line); "
                       "expected one document per file");
-  document->root = documents.empty() ? YAML::Node() : documents.front();
   if (expandedNodes(document->root, kMaxExpandedNodes) > kMaxExpandedNodes)
     throw ConfigError(name + ": holds more than " + std::to_string(kMaxExpandedNodes) +
                       " values once its YAML aliases (*name) are expanded; expected a config of ordinary size "

@@ -76,6 +76,13 @@ TEST(ScenarioLoader, MissingFileIsNamed) {
   }
 }
 
+TEST(ScenarioLoader, AStrayCommaIsASyntaxErrorNotAnEndlessRead) {
+  // yaml-cpp 0.7's LoadAll loops for ever (allocating) on a document that starts with ','.
+  const std::string message = errorOf(",#\n");
+  EXPECT_NE(message.find("bad.yaml:1:1: not valid YAML: the reader cannot go on from here"), std::string::npos) << message;
+  EXPECT_NE(errorOf("model: single_wheelset\n---\nmodel: x\n").find("bad.yaml:2:1: a second YAML document"), std::string::npos);
+}
+
 TEST(ScenarioLoader, AnAliasBombIsRefusedBeforeItIsWalked) {
   // Ten aliases in each of nine anchors: 10^10 values once expanded, from 1 kB of text.
   std::string text = "model: single_wheelset\nk0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
