@@ -62,9 +62,7 @@ int summarizeCommand(const SummarizeOptions& options) {
         throw ConfigError(options.files.front() + ": a sweep directory is summarized alone; give it without other files");
       if (!options.baseline.empty()) throw ConfigError("--baseline: not for a sweep directory (its table has a row per point)");
       const SweepPlan plan = directory.readPlan();
-      std::vector<PointStatus> statuses;
-      for (const PlannedPoint& p : plan.points) statuses.push_back(directory.status(p));
-      SweepTable sweep = buildSweepTable(plan, directory, statuses);
+      SweepTable sweep = buildSweepTable(plan, directory, directory.statuses(plan));
       table = std::move(sweep.table);
       header = std::move(sweep.header);
       title = "Sweep " + plan.name;

@@ -85,16 +85,10 @@ std::string clock(double seconds) {
   return text;
 }
 
-std::vector<PointStatus> statusesOf(const SweepPlan& plan, const SweepDirectory& directory) {
-  std::vector<PointStatus> statuses;
-  for (const PlannedPoint& p : plan.points) statuses.push_back(directory.status(p));
-  return statuses;
-}
-
 /// The manifest and the table of what `directory` holds; failed and invalid points listed on
 /// stderr. Returns 0 when every point is done, else 1.
 int collect(const SweepPlan& plan, const SweepDirectory& directory, bool list_problems = true) {
-  const std::vector<PointStatus> statuses = statusesOf(plan, directory);
+  const std::vector<PointStatus> statuses = directory.statuses(plan);
   try {
     directory.writeManifest(plan, statuses);
     const SweepTable table = buildSweepTable(plan, directory, statuses);

@@ -140,6 +140,12 @@ PointStatus SweepDirectory::status(const PlannedPoint& point) const {
   return status;
 }
 
+std::vector<PointStatus> SweepDirectory::statuses(const SweepPlan& plan) const {
+  std::vector<PointStatus> all;
+  for (const PlannedPoint& p : plan.points) all.push_back(status(p));
+  return all;
+}
+
 void SweepDirectory::recordAttempt(const PlannedPoint& point, const PointStatus& status) const {
   YAML::Emitter out;
   out << YAML::BeginMap;

@@ -57,6 +57,8 @@ class SweepDirectory {
 
   /// The point's state from its files (see the banner).
   PointStatus status(const PlannedPoint& point) const;
+  /// Every point's, in plan order.
+  std::vector<PointStatus> statuses(const SweepPlan& plan) const;
   /// Records the end of an attempt (atomically). Throws OutputError.
   void recordAttempt(const PlannedPoint& point, const PointStatus& status) const;
   /// Writes DIR/manifest.csv: point, status, file, wall_s, host, exit_code, error, then the swept columns.
