@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <functional>
 #include <fstream>
-#include <regex>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -23,8 +23,8 @@ struct ConfigNode::Document {
   YAML::Node root;
   YAML::Node resolved;
   std::set<std::string> read;  // dotted paths of every key looked up
-  std::set<std::string> taken_whole;
-  std::map<std::string, std::string> overridden;  // key path → "key=value" of the override that set it  // keys read as a whole value (yamlText): their contents are not checked
+  std::set<std::string> taken_whole;  // keys read as a whole value (yamlText): their contents are not checked
+  std::map<std::string, std::string> overridden;  // key path → "key=value" of the override that set it
 };
 
 namespace {
@@ -80,17 +80,18 @@ std::size_t expandedNodes(const YAML::Node& node, std::size_t limit) {
   return count;
 }
 
+/// A scalar's text, or a list or mapping as YAML in flow style (`[1, 2]`, `{a: 1}`).
+std::string flowText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
 std::string oneLine(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "(empty)";
   constexpr std::size_t kMaxShown = 400;  // characters of a value quoted in a message
-  std::string text;
-  if (node.IsScalar()) {
-    text = node.Scalar();
-  } else {
-    YAML::Emitter out;
-    out << YAML::Flow << node;
-    text = out.c_str();
-  }
+  std::string text = flowText(node);
   if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "…";
   return node.IsScalar() ? "'" + text + "'" : text;
 }
@@ -561,14 +562,10 @@ std::string ConfigNode::choice(const std::string& key, const std::string& fallba
 }
 
 std::string ConfigNode::yamlText(const std::string& key) const {
-  const YAML::Node found = value(key);
-  if (!found.IsDefined() || found.IsNull()) fail(key, "is empty; expected a value");
+  const YAML::Node found = value(key);  // a missing or empty value is an error there
   document_->taken_whole.insert(pathOf(key));
   resolved_[key] = YAML::Clone(found);
-  if (found.IsScalar()) return found.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << found;
-  return out.c_str();
+  return flowText(found);
 }
 
 std::vector<std::string> ConfigNode::scalarList(const std::string& key) const {
