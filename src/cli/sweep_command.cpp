@@ -42,7 +42,6 @@
 #include "core/errors.h"
 #include "core/parallel_runs.h"
 #include "core/provenance.h"
-#include "core/run_cost_estimate.h"
 #include "io/output_target.h"
 #include "io/scenario_loader.h"
 #include "studies/sweep_definition.h"
@@ -123,16 +122,16 @@ int collect(const SweepPlan& plan, const SweepDirectory& directory, bool list_pr
 std::size_t runPoints(const SweepPlan& plan, const SweepDirectory& directory, const std::vector<std::size_t>& indices,
                       std::size_t jobs, double max_output_gb) {
   const std::atomic<bool>& stop = installStopSignals();
-  // Each point's scenario is loaded twice: here for its expected cost (the order the points
-  // start in), then by the thread that runs it, so that a sweep of many points never holds
-  // more than a scenario per thread (a load costs a few milliseconds, a run seconds).
+  // The points start costliest first, by the plan's estimates; each point's scenario is loaded
+  // by the thread that runs it, so that a sweep of many points never holds more than a
+  // scenario per thread.
   auto scenarioOf = [&](const PlannedPoint& p) {
     Scenario scenario = loadScenario(plan.base_config, p.overrides);  // validated by the plan
     scenario.name = plan.name + "_" + p.id;
     return scenario;
   };
   std::vector<double> costs;
-  for (std::size_t i : indices) costs.push_back(estimatedRunCost_s(scenarioOf(plan.points[i])));
+  for (std::size_t i : indices) costs.push_back(plan.points[i].expected_cost_s);
   double total_cost = 0.0;
   for (double c : costs) total_cost += c;
   std::mutex report;
@@ -191,7 +190,7 @@ std::string thisProgram() {
   return error ? std::string("locosim") : self.string();
 }
 
-/// Reads the sweep file, plans it, reports invalid points, and prepares the directory. Throws ConfigError.
+/// A sweep file planned and its directory prepared: what is left to run.
 struct Prepared {
   SweepPlan plan;
   std::unique_ptr<SweepDirectory> directory;
@@ -199,6 +198,7 @@ struct Prepared {
   std::size_t done_earlier = 0, invalid = 0;
 };
 
+/// Reads the sweep file, plans it, reports invalid points, and prepares the directory. Throws ConfigError.
 Prepared prepare(const SweepOptions& options) {
   Prepared prepared;
   const SweepDefinition sweep = loadSweepDefinition(options.sweep_file);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -118,10 +119,7 @@ SweepDefinition readSweep(const ConfigNode& root) {
   SweepDefinition sweep;
   sweep.file = root.fileName();
   sweep.description = root.text("description", "");
-  std::string stem = sweep.file;
-  stem = stem.substr(stem.find_last_of('/') == std::string::npos ? 0 : stem.find_last_of('/') + 1);
-  stem = stem.substr(0, stem.find_last_of('.'));
-  sweep.name = root.text("name", stem);
+  sweep.name = root.text("name", std::filesystem::path(sweep.file).stem().string());
   if (sweep.name.empty() || !std::all_of(sweep.name.begin(), sweep.name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
       }))

@@ -60,6 +60,7 @@ void SweepDirectory::writePlan(const SweepPlan& plan) const {
     out << YAML::BeginMap;
     out << YAML::Key << "id" << YAML::Value << p.id;
     out << YAML::Key << "fingerprint" << YAML::Value << p.fingerprint;
+    out << YAML::Key << "expected_cost_s" << YAML::Value << ConfigNode::numberText(p.expected_cost_s);
     out << YAML::Key << "swept" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const auto& [column, value] : p.swept) out << YAML::Flow << YAML::BeginSeq << column << value << YAML::EndSeq;
     out << YAML::EndSeq;
@@ -90,6 +91,7 @@ SweepPlan SweepDirectory::readPlan() const {
       PlannedPoint point;
       point.id = p["id"].as<std::string>();
       point.fingerprint = p["fingerprint"].as<std::string>();
+      point.expected_cost_s = p["expected_cost_s"].as<double>(0.0);
       for (const YAML::Node& pair : p["swept"]) point.swept.emplace_back(pair[0].as<std::string>(), pair[1].as<std::string>());
       for (const YAML::Node& pair : p["overrides"]) point.overrides.push_back({pair[0].as<std::string>(), pair[1].as<std::string>()});
       if (p["invalid"]) point.invalid = p["invalid"].as<std::string>();
@@ -119,23 +121,22 @@ PointStatus SweepDirectory::status(const PlannedPoint& point) const {
       recorded = YAML::Node();  // an unreadable status says nothing; the result file decides
     }
   }
-  if (recorded.IsMap()) {
+  const std::string recorded_state = recorded.IsMap() ? recorded["state"].as<std::string>("") : "";
+  if (result) {
+    status.state = PointState::Done;
+  } else if (recorded_state == "failed") {
+    status.state = PointState::Failed;
+  } else {
+    return status;  // pending: never run, or interrupted
+  }
+  // The record's figures belong to this state only if the record says so (a result of an
+  // earlier attempt may sit beside a later failure's record, or have none).
+  if (recorded_state == pointStateName(status.state)) {
     status.exit_code = recorded["exit_code"].as<int>(0);
     status.wall_s = recorded["wall_s"].as<double>(std::nan(""));
     status.host = recorded["host"].as<std::string>("");
     status.finished_utc = recorded["finished_utc"].as<std::string>("");
     status.error = recorded["error"].as<std::string>("");
-  }
-  if (result) {
-    status.state = PointState::Done;
-    if (recorded.IsMap() && recorded["state"].as<std::string>("") != "done") {  // done by an earlier attempt's file
-      status = PointStatus{};
-      status.state = PointState::Done;
-    }
-  } else if (recorded.IsMap() && recorded["state"].as<std::string>("") == "failed") {
-    status.state = PointState::Failed;
-  } else {
-    status = PointStatus{};
   }
   return status;
 }

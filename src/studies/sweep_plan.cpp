@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/provenance.h"
+#include "core/run_cost_estimate.h"
 #include "io/scenario_loader.h"
 
 namespace locosim {
@@ -37,7 +38,7 @@ SweepPlan planSweep(const SweepDefinition& sweep) {
     planned.overrides = point.overrides;
     planned.fingerprint = pointFingerprint(base_text, planned.overrides);
     try {
-      loadScenario(plan.base_config, planned.overrides);
+      planned.expected_cost_s = estimatedRunCost_s(loadScenario(plan.base_config, planned.overrides));
     } catch (const ConfigError& e) {
       planned.invalid = oneLine(e.what());
     }

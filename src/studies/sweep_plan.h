@@ -3,7 +3,7 @@
 // the overrides: two plans agree on a point exactly when the point would run the same
 // scenario), and its validation: the point's scenario loaded and checked as `run` checks it,
 // a failure kept as the point's reason (prefixed with the point's label), so that one bad
-// value is reported by name without stopping the other points.
+// value is reported by name without stopping the other points; and its expected cost.
 #pragma once
 
 #include <string>
@@ -21,6 +21,7 @@ struct PlannedPoint {
   std::vector<ConfigOverride> overrides;
   std::string fingerprint;
   std::string invalid;  ///< why the point's scenario is refused (`run`'s message), empty when valid
+  double expected_cost_s = 0.0;  ///< core/run_cost_estimate.h of its scenario (the order points start in)
   /// "p0017 (mu0_dry=0.35, variant=axle:ac_induction)".
   std::string label() const;
 };
