@@ -37,7 +37,6 @@
 #include "cli/result_file_run.h"
 #include "cli/stop_signals.h"
 #include "cli/plot_script.h"
-#include "control/traction_controller.h"
 #include "core/errors.h"
 #include "core/parallel_runs.h"
 #include "core/run_cost_estimate.h"
@@ -66,7 +65,8 @@ struct CompareOptions {
 };
 
 struct Variant {
-  std::string configuration, drive, label;
+  ControlVariant control;  ///< control configuration and drive
+  std::string label;       ///< control.label(), in file names and messages
   Scenario scenario;
   std::string output;
   double wall_s = 0.0;
@@ -79,11 +79,9 @@ std::vector<Variant> parseVariants(const std::string& text) {
   std::stringstream list(text);
   std::string item;
   while (std::getline(list, item, ',')) {
-    const ControlVariant parsed = parseControlVariant(item, "--variants");
     Variant v;
-    v.configuration = parsed.configuration;
-    v.drive = parsed.drive;
-    v.label = parsed.label();
+    v.control = parseControlVariant(item, "--variants");
+    v.label = v.control.label();
     variants.push_back(std::move(v));
   }
   if (variants.size() < 2) throw ConfigError("--variants: give at least two variants, e.g. bogie:ac_induction,axle:ac_induction");
@@ -167,15 +165,15 @@ int compareCommand(const CompareOptions& options) {
     for (std::size_t i = 0; i < variants.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (variants[i].label == variants[j].label)
-          throw ConfigError("--variants: " + variants[i].configuration + ":" + variants[i].drive + " is given twice");
+          throw ConfigError("--variants: " + variants[i].control.text() + " is given twice");
     loadScenario(options.config);  // the file as written: errors point at its own lines
     const std::string text = readFile(options.config);
     stem = std::filesystem::path(options.config).stem().string();
     for (Variant& v : variants) {
       try {
-        v.scenario = loadVariantScenario(text, options.config, v.configuration, v.drive);
+        v.scenario = loadVariantScenario(text, options.config, v.control.configuration, v.control.drive);
       } catch (const ConfigError& e) {
-        throw ConfigError("variant " + v.configuration + ":" + v.drive + ": " + e.what());
+        throw ConfigError("variant " + v.control.text() + ": " + e.what());
       }
       v.scenario.name = stem + "_" + v.label;
       v.output = (std::filesystem::path(options.output_dir) / (v.scenario.name + ".h5")).string();
