@@ -36,6 +36,10 @@ CommandResult runCommand(const std::vector<std::string>& words) {
 
 namespace {
 
+bool allDigits(const std::string& text) {
+  return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+}
+
 std::string trimmed(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '\r')) text.pop_back();
   return text;
@@ -97,7 +101,7 @@ SlurmSubmission submitSweepArray(const SweepDirectory& directory, const SweepPla
                       "): " + oneLine(output.empty() ? "no message; is Slurm installed and SLURM_CONF set?" : output));
   submission.job_id = output.substr(output.find_last_of('\n') == std::string::npos ? 0 : output.find_last_of('\n') + 1);
   submission.job_id = submission.job_id.substr(0, submission.job_id.find(';'));  // "id;cluster"
-  if (submission.job_id.empty() || submission.job_id.find_first_not_of("0123456789") != std::string::npos)
+  if (!allDigits(submission.job_id))
     throw ConfigError("sbatch accepted " + submission.script + " but printed no job id: " + oneLine(output));
   std::ofstream log(slurm / "submissions.txt", std::ios::app);
   log << utcTimestamp(std::chrono::system_clock::now()) << " submission " << submission.number << " job " << submission.job_id
@@ -147,7 +151,7 @@ std::map<std::size_t, std::string> slurmTaskStates(const std::string& job_id, st
       const auto underscore = id.find('_');
       if (underscore == std::string::npos) continue;
       const std::string index = id.substr(underscore + 1);
-      if (index.empty() || index.find_first_not_of("0123456789") != std::string::npos) continue;  // "[0-3]": pending
+      if (!allDigits(index)) continue;  // "[0-3]": still pending
       states[std::stoul(index)] = state + " exit " + exit_code;
     }
     if (!states.empty()) return states;
@@ -164,7 +168,7 @@ std::map<std::size_t, std::string> slurmTaskStates(const std::string& job_id, st
         if (word.rfind("JobState=", 0) == 0) state = word.substr(9);
         if (word.rfind("ExitCode=", 0) == 0) exit_code = word.substr(9);
       }
-      if (!index.empty() && index.find_first_not_of("0123456789") == std::string::npos)
+      if (allDigits(index))
         states[std::stoul(index)] = state + " exit " + exit_code;
     }
     if (!states.empty()) return states;
